@@ -1,0 +1,72 @@
+# One non-recursive Makefile for the library, tools, tests, man pages and examples.
+ACLOCAL_AMFLAGS = -I m4
+
+AM_CPPFLAGS = -I$(top_srcdir)/lib -I$(top_srcdir)/bin $(GSL_CFLAGS) $(FFTW3_CFLAGS)
+AM_CFLAGS = $(AJ_CFLAGS)
+
+# ---------------------------------------------------------------- library
+lib_LTLIBRARIES = lib/libasymjoint.la
+include_HEADERS = lib/asymjoint.h
+lib_libasymjoint_la_SOURCES = \
+	lib/internal.h lib/drive.h lib/spectrum.h \
+	lib/status.c lib/params.c lib/drive.c lib/model.c lib/equilibrium.c \
+	lib/linear.c lib/spectrum.c lib/response.c
+lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
+lib_libasymjoint_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
+	-export-symbols-regex '^aj_[a-z]'
+pkgconfig_DATA = asymjoint.pc
+
+# ------------------------------------------------------------------ tools
+noinst_LIBRARIES = bin/libcli.a
+bin_libcli_a_SOURCES = bin/cli.c bin/cli.h
+bin_PROGRAMS = bin/aj-linear bin/aj-bode
+LDADD = bin/libcli.a lib/libasymjoint.la $(GSL_LIBS) -lm
+bin_aj_linear_SOURCES = bin/aj-linear.c
+bin_aj_bode_SOURCES = bin/aj-bode.c
+
+dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/libasymjoint.3 man/asymjoint.7
+
+# ------------------------------------------------------------------ tests
+check_LIBRARIES = tests/libtap.a
+tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
+TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
+lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
+	tests/t-spectrum tests/t-response
+check_PROGRAMS = $(lib_tests) examples/minimal
+tests_t_params_LDADD = $(TEST_LDADD)
+tests_t_model_LDADD = $(TEST_LDADD)
+tests_t_equilibrium_LDADD = $(TEST_LDADD)
+tests_t_linear_LDADD = $(TEST_LDADD)
+tests_t_spectrum_LDADD = $(TEST_LDADD)
+tests_t_response_LDADD = $(TEST_LDADD)
+examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
+
+shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
+	tests/examples.sh tests/man-pages.sh
+TESTS = $(lib_tests) $(shell_tests)
+TEST_EXTENSIONS = .sh
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+SH_LOG_DRIVER = $(LOG_DRIVER)
+SH_LOG_COMPILER = $(SHELL)
+AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)'; \
+	GNUPLOT='$(GNUPLOT)'; GROFF='$(GROFF)'; \
+	export top_srcdir top_builddir GNUPLOT GROFF;
+
+# ----------------------------------------------------------------- examples
+dist_noinst_DATA = examples/bode.gp
+EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md
+
+# The installed library, headers and pkg-config file, used as a user would.
+installcheck-local:
+	@mkdir -p installcheck.tmp
+	PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(CC) -std=c11 -o installcheck.tmp/minimal \
+	  $(top_srcdir)/examples/minimal.c \
+	  `PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(PKG_CONFIG) --cflags --libs asymjoint` -lm
+	LD_LIBRARY_PATH='$(DESTDIR)$(libdir)' ./installcheck.tmp/minimal > installcheck.tmp/out
+	grep -q '^k 2002$$' installcheck.tmp/out
+	'$(DESTDIR)$(bindir)/aj-bode' --version > /dev/null
+	rm -rf installcheck.tmp
+
+CLEANFILES = tests/*.tmp
+clean-local:
+	-rm -rf tests/tmp.* installcheck.tmp

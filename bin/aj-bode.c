@@ -1,0 +1,174 @@
+/* aj-bode: Bode data of the linearised joint over a log frequency grid. */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+#define PI 3.14159265358979323846
+#define DEG (180 / PI)
+#define RESONANCE_POINTS 41    /* extra points across a lightly damped peak */
+
+enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS, OPT_INPUT };
+enum { INPUT_DRIVE, INPUT_FL, INPUT_EXT };
+static const char *const input_names[] = { "drive", "fl", "ext", NULL };
+
+static struct aj_cli cli;
+
+static void
+usage (int status)
+{
+  if (status != AJ_EXIT_OK)
+    aj_cli_usage_error (&cli, "bad usage");
+  printf ("Usage: %s [OPTION]...\n"
+          "Frequency response of the joint linearised about its operating point,\n"
+          "one row per frequency: freq mag mag_db phase_deg rho_db regime\n"
+          "lin_p2p_deg.  Frequencies are in cycles per unit (dimensionless) time.\n"
+          "mag is |theta_1|/a in rad per unit activation for the drive, or |H_i|\n"
+          "for --input fl|ext; phase_deg is relative to sin(2 pi f t + phase) and\n"
+          "continuous along the sweep; rho_db, regime and lin_p2p_deg always\n"
+          "describe the drive (all its harmonics).\n\n"
+          "Sweep:\n"
+          "      --fmin F         lowest frequency (default: a decade below the\n"
+          "                       slowest pole)\n"
+          "      --fmax F         highest frequency (default: a decade above the\n"
+          "                       fastest pole)\n"
+          "      --points N       log-spaced points, inclusive (200); 1 evaluates\n"
+          "                       --fmin alone.  Without --fmin and --fmax, up to\n"
+          "                       %d more points resolve a resonance peak\n"
+          "      --input drive|fl|ext   transfer function to report (drive)\n\n",
+          cli.prog, RESONANCE_POINTS + 1);
+  aj_cli_help_common (stdout);
+  exit (AJ_EXIT_OK);
+}
+
+static int
+compare (const void *a, const void *b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+  return (x > y) - (x < y);
+}
+
+/* The frequency grid: log-spaced, and with an automatic range, points
+   across a lightly damped resonance so that the peak is resolved. */
+static double *
+frequency_grid (const aj_linear *lin, double fmin, double fmax, long points,
+                int automatic, size_t *count)
+{
+  double *f = malloc ((points + RESONANCE_POINTS + 1) * sizeof *f);
+  size_t n = 0;
+  if (f == NULL)
+    return NULL;
+  for (long i = 0; i < points; i++)
+    f[n++] = points == 1 ? fmin
+             : fmin * pow (fmax / fmin, (double) i / (double) (points - 1));
+  if (automatic && lin->zeta < 1 / sqrt (2.0))
+    {
+      double fr = sqrt (lin->k / lin->inertia
+                        - lin->c * lin->c / (2 * lin->inertia * lin->inertia)) / (2 * PI);
+      double half = 4 * lin->zeta * fr;
+      f[n++] = fr;
+      for (int i = 0; i < RESONANCE_POINTS; i++)
+        {
+          double x = fr - half + 2 * half * i / (RESONANCE_POINTS - 1);
+          if (x > fmin && x < fmax)
+            f[n++] = x;
+        }
+    }
+  qsort (f, n, sizeof *f, compare);
+  size_t m = 0;
+  for (size_t i = 0; i < n; i++)
+    if (m == 0 || f[i] > f[m - 1] * (1 + 1e-12))
+      f[m++] = f[i];
+  *count = m;
+  return f;
+}
+
+int
+main (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    AJ_CLI_LONGOPTS,
+    { "fmin", required_argument, NULL, OPT_FMIN },
+    { "fmax", required_argument, NULL, OPT_FMAX },
+    { "points", required_argument, NULL, OPT_POINTS },
+    { "input", required_argument, NULL, OPT_INPUT },
+    { NULL, 0, NULL, 0 }
+  };
+  double fmin = NAN, fmax = NAN;
+  long points = 200;
+  int c, input = INPUT_DRIVE;
+  aj_cli_init (&cli, "aj-bode");
+  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
+    switch (c)
+      {
+      case OPT_FMIN: fmin = aj_cli_positive (&cli, "--fmin", optarg); break;
+      case OPT_FMAX: fmax = aj_cli_positive (&cli, "--fmax", optarg); break;
+      case OPT_POINTS: points = aj_cli_count (&cli, "--points", optarg, 1, 10000000); break;
+      case OPT_INPUT: input = aj_cli_choice (&cli, "--input", optarg, input_names); break;
+      default:
+        if (!aj_cli_common (&cli, c, optarg, argv, usage))
+          usage (AJ_EXIT_USAGE);
+      }
+  aj_cli_ready (&cli, argc, argv);
+
+  aj_response *r = aj_response_alloc (4096);
+  if (r == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  int status = aj_response_setup (r, &cli.p);
+  if (status)
+    aj_cli_die (&cli, status, "linearising");
+  const aj_linear *lin = aj_response_linear (r);
+
+  int automatic = isnan (fmin) && isnan (fmax);
+  double p0 = gsl_complex_abs (lin->pole[0]), p1 = gsl_complex_abs (lin->pole[1]);
+  if (isnan (fmin))
+    fmin = (p0 < p1 ? p0 : p1) / (2 * PI) / 10;
+  if (isnan (fmax))
+    fmax = points == 1 ? fmin : (p0 > p1 ? p0 : p1) / (2 * PI) * 10;
+  if (fmin > fmax)
+    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
+
+  size_t n;
+  double *freq = frequency_grid (lin, fmin, fmax, points, automatic, &n);
+  if (freq == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+
+  aj_cli_header (&cli);
+  aj_cli_comment (&cli, "input", "%s", input_names[input]);
+  aj_cli_comment (&cli, "theta_star_deg", "%.17g", lin->theta_star * DEG);
+  aj_cli_comment (&cli, "p_rigid_deg", "%.17g", aj_response_rigid_p2p (r) * DEG);
+  aj_cli_columns (&cli, "freq mag mag_db phase_deg rho_db regime lin_p2p_deg");
+  double previous = 0;
+  for (size_t i = 0; i < n; i++)
+    {
+      aj_response_point pt;
+      if ((status = aj_response_eval (r, freq[i], 0, NULL, &pt)))
+        aj_cli_die (&cli, status, "evaluating the response");
+      double mag = pt.mag, phase = pt.phase;
+      if (input != INPUT_DRIVE)
+        {
+          gsl_complex h = aj_linear_h (lin, input == INPUT_FL ? AJ_FL : AJ_EXT, freq[i]);
+          mag = gsl_complex_abs (h);
+          phase = gsl_complex_arg (h);
+          if (phase <= -PI)
+            phase += 2 * PI;
+        }
+      if (i > 0)
+        phase = aj_unwrap (phase, previous);
+      previous = phase;
+      aj_cli_field (&cli, freq[i]);
+      aj_cli_field (&cli, mag);
+      aj_cli_field (&cli, 20 * log10 (mag));
+      aj_cli_field (&cli, phase * DEG);
+      aj_cli_field (&cli, pt.rho_db);
+      aj_cli_field (&cli, pt.regime);
+      aj_cli_field (&cli, pt.p2p * DEG);
+      aj_cli_end_row (&cli);
+    }
+  free (freq);
+  aj_response_free (r);
+  return aj_cli_finish (&cli);
+}

@@ -1,0 +1,412 @@
+/* cli.c: the option, diagnostic and output module every tool shares. */
+#include <config.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <sys/stat.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+#define PI 3.14159265358979323846
+
+/* The numeric parameter options, in the order of AJ_CLI_PARAM_OPTIONS. */
+static const struct
+{
+  const char *option, *field;
+  int degrees;
+} param_options[] = {
+  { "--eta-a", "eta_a", 0 }, { "--eta-fl", "eta_fl", 0 },
+  { "--eta-ext", "eta_ext", 0 }, { "--eta-p", "eta_p", 0 },
+  { "--mu-j", "mu_j", 0 }, { "--mu-m", "mu_m", 0 }, { "--gamma", "gamma", 0 },
+  { "--inertia", "inertia", 0 }, { "--lmin", "lmin", 0 },
+  { "--lmin-fl", "lmin_fl", 0 }, { "--lmin-ext", "lmin_ext", 0 },
+  { "--theta-rest", "theta_rest", 1 }, { "--amplitude", "amplitude", 0 },
+  { "--freq", "freq", 0 }, { "--phase", "phase", 1 },
+  { "--op-fl", "op_fl", 0 }, { "--op-ext", "op_ext", 0 },
+  { "--pass-db", "pass_db", 0 }, { "--stop-db", "stop_db", 0 },
+};
+#define NPARAM_OPTIONS ((int) (sizeof param_options / sizeof param_options[0]))
+
+void
+aj_cli_init (struct aj_cli *cli, const char *prog)
+{
+  memset (cli, 0, sizeof *cli);
+  cli->prog = prog;
+  cli->out = stdout;
+  cli->eta_eff = NAN;
+  cli->csv_first = 1;
+  aj_params_default (&cli->p);
+  gsl_set_error_handler_off ();
+  opterr = 0;                   /* we word getopt's errors ourselves */
+}
+
+void
+aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
+{
+  va_list ap;
+  fprintf (stderr, "%s: ", cli->prog);
+  va_start (ap, fmt);
+  vfprintf (stderr, fmt, ap);
+  va_end (ap);
+  fprintf (stderr, "; try '%s --help'\n", cli->prog);
+  if (cli->tmp_path)
+    remove (cli->tmp_path);
+  exit (AJ_EXIT_USAGE);
+}
+
+void
+aj_cli_die (struct aj_cli *cli, int status, const char *what)
+{
+  fprintf (stderr, "%s: %s: %s\n", cli->prog, what, aj_strerror (status));
+  if (cli->tmp_path)
+    remove (cli->tmp_path);
+  exit (AJ_EXIT_FAIL);
+}
+
+void
+aj_cli_version (struct aj_cli *cli)
+{
+  printf ("%s (%s) %s\n", cli->prog, PACKAGE_NAME, aj_version ());
+  exit (AJ_EXIT_OK);
+}
+
+static void
+bad_value (struct aj_cli *cli, const char *opt, const char *arg,
+           const char *expected)
+{
+  aj_cli_usage_error (cli, "%s: invalid value '%s' (expected %s)", opt, arg,
+                      expected);
+}
+
+/* strtod over the whole string, finite; 0 on failure. */
+static int
+parse_double (const char *arg, double *v)
+{
+  char *end;
+  errno = 0;
+  *v = strtod (arg, &end);
+  return end != arg && *end == '\0' && errno != ERANGE && isfinite (*v);
+}
+
+double
+aj_cli_double (struct aj_cli *cli, const char *opt, const char *arg)
+{
+  double v;
+  if (!parse_double (arg, &v))
+    bad_value (cli, opt, arg, "a finite number");
+  return v;
+}
+
+double
+aj_cli_positive (struct aj_cli *cli, const char *opt, const char *arg)
+{
+  double v;
+  if (!parse_double (arg, &v) || !(v > 0))
+    bad_value (cli, opt, arg, "a finite number > 0");
+  return v;
+}
+
+long
+aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg, long min,
+              long max)
+{
+  char *end, expected[80];
+  errno = 0;
+  long v = strtol (arg, &end, 10);
+  if (end == arg || *end != '\0' || errno == ERANGE || v < min || v > max)
+    {
+      snprintf (expected, sizeof expected, "a whole number from %ld to %ld",
+                min, max);
+      bad_value (cli, opt, arg, expected);
+    }
+  return v;
+}
+
+int
+aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
+               const char *const names[])
+{
+  int i = aj_name_lookup (names, arg);
+  if (i < 0)
+    {
+      char expected[200] = "one of";
+      for (int k = 0; names[k] != NULL; k++)
+        if (!(names == aj_drive_names && k == AJ_DRIVE_NONE))
+          snprintf (expected + strlen (expected), sizeof expected - strlen (expected),
+                    "%s %s", k ? "," : "", names[k]);
+      bad_value (cli, opt, arg, expected);
+    }
+  return i;
+}
+
+static void
+set_param (struct aj_cli *cli, int index, const char *arg)
+{
+  const char *opt = param_options[index].option;
+  const char *field = param_options[index].field;
+  double v;
+  if (!parse_double (arg, &v))
+    bad_value (cli, opt, arg, aj_params_expect (field));
+  if (param_options[index].degrees)
+    v *= PI / 180;
+  if (aj_params_set (&cli->p, field, v) != AJ_OK)
+    bad_value (cli, opt, arg, aj_params_expect (field));
+  if (strncmp (field, "eta_", 4) == 0 && strcmp (field, "eta_p") != 0)
+    cli->eta_option = opt;
+}
+
+int
+aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
+               void (*usage) (int status))
+{
+  switch (c)
+    {
+    case AJ_OPT_HELP:
+      usage (AJ_EXIT_OK);
+      return 1;
+    case AJ_OPT_VERSION:
+      aj_cli_version (cli);
+    case 'o':
+      cli->out_path = arg;
+      return 1;
+    case AJ_OPT_CSV:
+      cli->csv = 1;
+      return 1;
+    case AJ_OPT_QUIET:
+      cli->quiet = 1;
+      return 1;
+    case AJ_OPT_STRICT:
+      cli->strict = 1;
+      return 1;
+    case AJ_OPT_ETA_EFF:
+      {
+        double v;
+        if (!parse_double (arg, &v) || v < 0)
+          bad_value (cli, "--eta-eff", arg, "a finite number >= 0");
+        cli->eta_eff = v;
+        return 1;
+      }
+    case AJ_OPT_GEOMETRY:
+      cli->p.geometry = aj_cli_choice (cli, "--geometry", arg, aj_geometry_names);
+      return 1;
+    case AJ_OPT_GATING:
+      cli->p.gating = aj_cli_choice (cli, "--gating", arg, aj_gating_names);
+      return 1;
+    case AJ_OPT_GRAVITY:
+      cli->p.gravity = aj_cli_choice (cli, "--gravity", arg, aj_gravity_names);
+      return 1;
+    case AJ_OPT_DRIVE:
+      {
+        int d = aj_cli_choice (cli, "--drive", arg, aj_drive_names);
+        if (d == AJ_DRIVE_NONE)
+          bad_value (cli, "--drive", arg,
+                     "one of alternating, cocontract, extensor, flexor");
+        cli->p.drive = d;
+        return 1;
+      }
+    case ':':
+      aj_cli_usage_error (cli, "option '%s' needs a value", argv[optind - 1]);
+    case '?':
+      if (optopt > 0 && optopt < 256)
+        aj_cli_usage_error (cli, "unrecognized option '-%c'", optopt);
+      aj_cli_usage_error (cli, "unrecognized option '%s'", argv[optind - 1]);
+    default:
+      if (c >= AJ_OPT_PARAM && c < AJ_OPT_PARAM + NPARAM_OPTIONS)
+        {
+          set_param (cli, c - AJ_OPT_PARAM, arg);
+          return 1;
+        }
+      return 0;
+    }
+}
+
+void
+aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
+{
+  const char *bad;
+  if (optind < argc)
+    aj_cli_usage_error (cli, "unexpected argument '%s'", argv[optind]);
+  if (!isnan (cli->eta_eff))
+    {
+      if (cli->eta_option)
+        aj_cli_usage_error (cli, "--eta-eff conflicts with %s (eta_eff sets "
+                            "both muscle ratios from mu_m)", cli->eta_option);
+      aj_params_set_eta_eff (&cli->p, cli->eta_eff);
+    }
+  if (aj_params_check (&cli->p, &bad) != AJ_OK)
+    {
+      if (strcmp (bad, "stop_db") == 0)
+        aj_cli_usage_error (cli, "--stop-db (%g) must be below --pass-db (%g)",
+                            cli->p.stop_db, cli->p.pass_db);
+      aj_cli_usage_error (cli, "parameter %s is out of range", bad);
+    }
+  if (cli->out_path)
+    {
+      /* Write beside the target and rename at the end, so a failed run never
+         leaves a half-written file under that name. */
+      size_t len = strlen (cli->out_path) + 16;
+      cli->tmp_path = malloc (len);
+      if (cli->tmp_path == NULL)
+        aj_cli_die (cli, GSL_ENOMEM, "allocating");
+      snprintf (cli->tmp_path, len, "%s.tmpXXXXXX", cli->out_path);
+      int fd = mkstemp (cli->tmp_path);
+      mode_t mask = umask (0);
+      umask (mask);
+      if (fd < 0 || fchmod (fd, 0666 & ~mask) != 0
+          || (cli->out = fdopen (fd, "w")) == NULL)
+        {
+          fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->out_path,
+                   strerror (errno));
+          free (cli->tmp_path);
+          cli->tmp_path = NULL;
+          exit (AJ_EXIT_FAIL);
+        }
+    }
+}
+
+void
+aj_cli_help_common (FILE *out)
+{
+  fputs (
+"Model (MODEL.md section 1; dimensionless):\n"
+"      --eta-a X        both muscles' stiffness-to-damping ratio (1000)\n"
+"      --eta-fl X       flexor's eta_a (1000)\n"
+"      --eta-ext X      extensor's eta_a (1000)\n"
+"      --eta-eff X      fixed total capacity: eta_fl = eta_ext = 2X/(1+mu_m)\n"
+"      --eta-p X        passive stiffness-to-damping ratio (1)\n"
+"      --mu-j X         active-to-passive torque ratio (1)\n"
+"      --mu-m X         extensor-to-flexor strength ratio, > 0 (1)\n"
+"      --gamma X        load (1)\n"
+"      --inertia X      moment of inertia J, > 0 (0.1)\n"
+"      --lmin X         both muscles' length at full activation, [0, 1) (0.5)\n"
+"      --lmin-fl X      flexor's L_min (0.5)\n"
+"      --lmin-ext X     extensor's L_min (0.5)\n"
+"      --theta-rest DEG rest angle in degrees (90)\n"
+"      --geometry excursion|printed   muscle lengths (excursion)\n"
+"      --gating none|activation       sigma(A) factor on force (none)\n"
+"      --gravity hanging|printed      load gamma sin(theta - theta_rest) (hanging)\n"
+"Drive (MODEL.md section 3):\n"
+"      --drive alternating|cocontract|extensor|flexor   (alternating)\n"
+"      --amplitude A    activation amplitude, >= 0 (1)\n"
+"      --freq F         frequency, cycles per unit time, > 0 (1)\n"
+"      --phase DEG      drive phase: s = sin(2 pi F t + phase) (0)\n"
+"      --op-fl A        operating-point flexor activation (0)\n"
+"      --op-ext A       operating-point extensor activation (0)\n"
+"      --pass-db DB     regime I when rho >= DB (-3)\n"
+"      --stop-db DB     regime III when rho <= DB (-20)\n"
+"Output:\n"
+"  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
+"      --csv            comma-separated, column names as the first row\n"
+"      --quiet          no progress on stderr\n"
+"      --strict         any failed point is an error (exit 1)\n"
+"      --help           this help\n"
+"      --version        version\n"
+"Exit status: 0 ok, 1 numerical or I/O failure, 2 usage or bad parameter.\n",
+         out);
+}
+
+void
+aj_cli_header (struct aj_cli *cli)
+{
+  if (cli->csv)
+    return;
+  fprintf (cli->out, "# %s (%s) %s\n", cli->prog, PACKAGE_NAME, aj_version ());
+  aj_params_fprint (cli->out, &cli->p);
+  if (!isnan (cli->eta_eff))
+    fprintf (cli->out, "# eta_eff = %.17g\n", cli->eta_eff);
+}
+
+void
+aj_cli_comment (struct aj_cli *cli, const char *key, const char *fmt, ...)
+{
+  if (cli->csv)
+    return;
+  va_list ap;
+  fprintf (cli->out, "# %s = ", key);
+  va_start (ap, fmt);
+  vfprintf (cli->out, fmt, ap);
+  va_end (ap);
+  fputc ('\n', cli->out);
+}
+
+void
+aj_cli_columns (struct aj_cli *cli, const char *names)
+{
+  if (!cli->csv)
+    {
+      fprintf (cli->out, "# %s\n", names);
+      return;
+    }
+  for (const char *c = names; *c; c++)
+    fputc (*c == ' ' ? ',' : *c, cli->out);
+  fputc ('\n', cli->out);
+}
+
+void
+aj_cli_field (struct aj_cli *cli, double v)
+{
+  if (!cli->csv_first)
+    fputc (cli->csv ? ',' : ' ', cli->out);
+  cli->csv_first = 0;
+  if (isnan (v))
+    fputs ("nan", cli->out);
+  else
+    fprintf (cli->out, "%.12g", v);
+}
+
+void
+aj_cli_end_row (struct aj_cli *cli)
+{
+  fputc ('\n', cli->out);
+  cli->csv_first = 1;
+}
+
+void
+aj_cli_blank_line (struct aj_cli *cli)
+{
+  if (!cli->csv)
+    fputc ('\n', cli->out);
+}
+
+void
+aj_cli_kv (struct aj_cli *cli, const char *key, double v)
+{
+  fprintf (cli->out, "%s%c", key, cli->csv ? ',' : ' ');
+  cli->csv_first = 1;
+  aj_cli_field (cli, v);
+  aj_cli_end_row (cli);
+}
+
+void
+aj_cli_kv_text (struct aj_cli *cli, const char *key, const char *text)
+{
+  fprintf (cli->out, "%s%c%s\n", key, cli->csv ? ',' : ' ', text);
+}
+
+int
+aj_cli_finish (struct aj_cli *cli)
+{
+  int bad = ferror (cli->out);
+  bad |= cli->out == stdout ? fflush (stdout) != 0 : fclose (cli->out) != 0;
+  if (cli->tmp_path)
+    {
+      if (bad || rename (cli->tmp_path, cli->out_path) != 0)
+        {
+          bad = 1;
+          remove (cli->tmp_path);
+        }
+      free (cli->tmp_path);
+      cli->tmp_path = NULL;
+    }
+  if (bad)
+    {
+      fprintf (stderr, "%s: writing %s: %s\n", cli->prog,
+               cli->out_path ? cli->out_path : "standard output", strerror (errno));
+      return AJ_EXIT_FAIL;
+    }
+  return AJ_EXIT_OK;
+}

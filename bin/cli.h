@@ -1,0 +1,122 @@
+/* cli.h: what every asymjoint tool shares: the common options (model, drive,
+   operating point, output), strict number parsing, one-line diagnostics,
+   the "# key = value" header, rows and exit codes (CLI.md). */
+#ifndef AJ_CLI_H
+#define AJ_CLI_H
+
+#include <getopt.h>
+#include <stdio.h>
+#include "asymjoint.h"
+
+enum { AJ_EXIT_OK = 0, AJ_EXIT_FAIL = 1, AJ_EXIT_USAGE = 2 };
+
+/* Option codes: the common ones, then each tool's from AJ_CLI_TOOL up. */
+enum
+{
+  AJ_OPT_HELP = 256, AJ_OPT_VERSION, AJ_OPT_CSV, AJ_OPT_QUIET, AJ_OPT_STRICT,
+  AJ_OPT_ETA_EFF, AJ_OPT_GEOMETRY, AJ_OPT_GATING, AJ_OPT_GRAVITY, AJ_OPT_DRIVE,
+  AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
+  AJ_CLI_TOOL = 512
+};
+
+#define AJ_CLI_PARAM_OPTIONS \
+  { "eta-a", required_argument, NULL, AJ_OPT_PARAM + 0 }, \
+  { "eta-fl", required_argument, NULL, AJ_OPT_PARAM + 1 }, \
+  { "eta-ext", required_argument, NULL, AJ_OPT_PARAM + 2 }, \
+  { "eta-p", required_argument, NULL, AJ_OPT_PARAM + 3 }, \
+  { "mu-j", required_argument, NULL, AJ_OPT_PARAM + 4 }, \
+  { "mu-m", required_argument, NULL, AJ_OPT_PARAM + 5 }, \
+  { "gamma", required_argument, NULL, AJ_OPT_PARAM + 6 }, \
+  { "inertia", required_argument, NULL, AJ_OPT_PARAM + 7 }, \
+  { "lmin", required_argument, NULL, AJ_OPT_PARAM + 8 }, \
+  { "lmin-fl", required_argument, NULL, AJ_OPT_PARAM + 9 }, \
+  { "lmin-ext", required_argument, NULL, AJ_OPT_PARAM + 10 }, \
+  { "theta-rest", required_argument, NULL, AJ_OPT_PARAM + 11 }, \
+  { "amplitude", required_argument, NULL, AJ_OPT_PARAM + 12 }, \
+  { "freq", required_argument, NULL, AJ_OPT_PARAM + 13 }, \
+  { "phase", required_argument, NULL, AJ_OPT_PARAM + 14 }, \
+  { "op-fl", required_argument, NULL, AJ_OPT_PARAM + 15 }, \
+  { "op-ext", required_argument, NULL, AJ_OPT_PARAM + 16 }, \
+  { "pass-db", required_argument, NULL, AJ_OPT_PARAM + 17 }, \
+  { "stop-db", required_argument, NULL, AJ_OPT_PARAM + 18 }
+
+/* Every tool with a model takes these. */
+#define AJ_CLI_LONGOPTS \
+  { "help", no_argument, NULL, AJ_OPT_HELP }, \
+  { "version", no_argument, NULL, AJ_OPT_VERSION }, \
+  { "output", required_argument, NULL, 'o' }, \
+  { "csv", no_argument, NULL, AJ_OPT_CSV }, \
+  { "quiet", no_argument, NULL, AJ_OPT_QUIET }, \
+  { "strict", no_argument, NULL, AJ_OPT_STRICT }, \
+  { "eta-eff", required_argument, NULL, AJ_OPT_ETA_EFF }, \
+  { "geometry", required_argument, NULL, AJ_OPT_GEOMETRY }, \
+  { "gating", required_argument, NULL, AJ_OPT_GATING }, \
+  { "gravity", required_argument, NULL, AJ_OPT_GRAVITY }, \
+  { "drive", required_argument, NULL, AJ_OPT_DRIVE }, \
+  AJ_CLI_PARAM_OPTIONS
+
+/* getopt_long's short options; a leading ':' lets us word the errors. */
+#define AJ_CLI_SHORTOPTS ":o:"
+
+struct aj_cli
+{
+  const char *prog;          /* the tool's name, for messages */
+  aj_params p;               /* defaults, then what the options say */
+  FILE *out;                 /* stdout, or the temporary behind -o */
+  const char *out_path;      /* -o FILE, or NULL */
+  char *tmp_path;            /* written, then renamed to out_path at the end */
+  int csv, quiet, strict;
+  double eta_eff;            /* NaN unless --eta-eff was given */
+  const char *eta_option;    /* the last --eta-a/--eta-fl/--eta-ext given */
+  int csv_first;             /* no field written on the current CSV row yet */
+};
+
+/* Defaults, GSL's aborting error handler off. */
+void aj_cli_init (struct aj_cli *cli, const char *prog);
+
+/* Handle a common option C (returns 1), or return 0 if C is not one.
+   --help calls USAGE (0); a getopt error ('?' or ':') is a usage error. */
+int aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
+                   void (*usage) (int status));
+
+/* After the options: apply --eta-eff, check the set, reject stray operands,
+   open the output.  Exits 2 on a usage error. */
+void aj_cli_ready (struct aj_cli *cli, int argc, char **argv);
+
+/* Strict numbers: the whole string, finite; exit 2 with one line otherwise. */
+double aj_cli_double (struct aj_cli *cli, const char *opt, const char *arg);
+double aj_cli_positive (struct aj_cli *cli, const char *opt, const char *arg);
+long aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg,
+                   long min, long max);
+/* An enumeration by exact name, e.g. aj_drive_names. */
+int aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
+                   const char *const names[]);
+
+/* "PROG: MESSAGE; try 'PROG --help'" on stderr, exit 2. */
+void aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
+  __attribute__ ((format (printf, 2, 3), noreturn));
+/* "PROG: WHAT: <aj_strerror (status)>" on stderr, exit 1. */
+void aj_cli_die (struct aj_cli *cli, int status, const char *what)
+  __attribute__ ((noreturn));
+/* Print the shared part of --help. */
+void aj_cli_help_common (FILE *out);
+/* --version. */
+void aj_cli_version (struct aj_cli *cli) __attribute__ ((noreturn));
+
+/* Output: the header (tool, version, every parameter), extra "# key = value"
+   lines, the column names, rows, key-value lines. */
+void aj_cli_header (struct aj_cli *cli);
+void aj_cli_comment (struct aj_cli *cli, const char *key, const char *fmt, ...)
+  __attribute__ ((format (printf, 3, 4)));
+void aj_cli_columns (struct aj_cli *cli, const char *names);
+void aj_cli_field (struct aj_cli *cli, double v);
+void aj_cli_end_row (struct aj_cli *cli);
+void aj_cli_blank_line (struct aj_cli *cli);
+void aj_cli_kv (struct aj_cli *cli, const char *key, double v);
+void aj_cli_kv_text (struct aj_cli *cli, const char *key, const char *text);
+
+/* Close the output (renaming -o's temporary into place) and return the exit
+   status: 0, or 1 after a write error. */
+int aj_cli_finish (struct aj_cli *cli);
+
+#endif

@@ -1,0 +1,37 @@
+# asymjoint: analysis of antagonistically actuated viscoelastic joints.
+AC_PREREQ([2.69])
+AC_INIT([asymjoint], [0.1.0], [], [asymjoint])
+AC_CONFIG_SRCDIR([lib/asymjoint.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AC_REQUIRE_AUX_FILE([tap-driver.sh])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror])
+
+AC_PROG_CC
+AC_USE_SYSTEM_EXTENSIONS
+AM_PROG_AR
+LT_INIT([disable-static])
+AC_PROG_AWK
+PKG_PROG_PKG_CONFIG
+PKG_INSTALLDIR
+
+# C11 and clean warnings on gcc and clang; other compilers get their defaults.
+AS_IF([test "x$GCC" = xyes],
+      [AJ_CFLAGS="-std=c11 -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes"])
+AC_SUBST([AJ_CFLAGS])
+
+PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
+  [AC_MSG_ERROR([GSL >= 2.5 not found: on Debian, apt-get install libgsl-dev])])
+PKG_CHECK_MODULES([FFTW3], [fftw3 >= 3.3], [],
+  [AC_MSG_ERROR([FFTW 3 not found: on Debian, apt-get install libfftw3-dev])])
+
+# Threads for parameter grids (used by aj-map); the build works without them.
+AC_OPENMP
+
+# Optional tools used by the tests and examples; their absence skips those tests.
+AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
+AC_CHECK_PROGS([GROFF], [groff], [])
+
+AC_CONFIG_FILES([Makefile asymjoint.pc])
+AC_OUTPUT

@@ -1,0 +1,290 @@
+/* asymjoint.h: the public interface of libasymjoint.
+ *
+ * The non-dimensional model of a hinge driven by two Hill-like muscles of
+ * unequal strength (Romo-Rivera et al., Living Machines 2025), as specified
+ * in the project's MODEL.md.  Angles are radians, time is in units of the
+ * cycle period, frequencies in cycles per unit time (w = 2 pi f).
+ *
+ * Conventions: functions that can fail return an int status, AJ_OK (0) on
+ * success, a GSL error code (GSL_EDOM, GSL_EINVAL, GSL_ENOMEM, GSL_EMAXITER,
+ * ...) or one of the AJ_E* codes below; aj_strerror() names every one.  The
+ * library never prints (except to a FILE * the caller passes), never exits
+ * and keeps no global state.  Workspaces are opaque, made by *_alloc and
+ * released by *_free, and *_free (NULL) does nothing.
+ */
+#ifndef ASYMJOINT_H
+#define ASYMJOINT_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include <gsl/gsl_complex.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------ status */
+
+enum
+{
+  AJ_OK = 0,
+  AJ_EBASE = 1000,
+  AJ_ENOEQUIL,    /* no stable static equilibrium in the searched range */
+  AJ_ENOTSTABLE,  /* the operating point is not a stable equilibrium */
+  AJ_ESYNTAX,     /* a name or value could not be parsed */
+  AJ_ELAST
+};
+
+/* A short message for any status this library returns (never NULL). */
+const char *aj_strerror (int status);
+
+/* The library's version, "MAJOR.MINOR.PATCH". */
+const char *aj_version (void);
+
+/* ------------------------------------------------------------- parameters */
+
+#define AJ_DIM 2               /* state: theta, omega */
+enum { AJ_FL = 0, AJ_EXT = 1 }; /* index of a muscle in two-element arrays */
+
+typedef enum { AJ_GEOMETRY_EXCURSION, AJ_GEOMETRY_PRINTED } aj_geometry;
+typedef enum { AJ_GATING_NONE, AJ_GATING_ACTIVATION } aj_gating;
+typedef enum { AJ_GRAVITY_HANGING, AJ_GRAVITY_PRINTED } aj_gravity;
+typedef enum
+{
+  AJ_DRIVE_ALTERNATING, AJ_DRIVE_COCONTRACT, AJ_DRIVE_EXTENSOR,
+  AJ_DRIVE_FLEXOR, AJ_DRIVE_NONE
+} aj_drive_kind;
+
+/* Names of the enumerations above, indexed by value, NULL-terminated:
+   "excursion", "printed"; "none", "activation"; "hanging", "printed";
+   "alternating", "cocontract", "extensor", "flexor", "none". */
+extern const char *const aj_geometry_names[];
+extern const char *const aj_gating_names[];
+extern const char *const aj_gravity_names[];
+extern const char *const aj_drive_names[];
+
+/* Index of NAME in the NULL-terminated list NAMES (exact match), or -1. */
+int aj_name_lookup (const char *const names[], const char *name);
+
+/* One experiment: the model of MODEL.md section 1, its drive (section 3),
+   the operating point (section 4) and the regime thresholds.  A plain
+   value type, filled by aj_params_default. */
+typedef struct
+{
+  double eta_fl, eta_ext;   /* muscle stiffness-to-damping ratios, >= 0 */
+  double eta_p;             /* passive joint stiffness-to-damping ratio, >= 0 */
+  double mu_j;              /* active-to-passive torque ratio, >= 0 */
+  double mu_m;              /* extensor-to-flexor strength ratio, > 0 */
+  double gamma;             /* load, >= 0 */
+  double inertia;           /* J, > 0 */
+  double lmin_fl, lmin_ext; /* length at full activation / L0, in [0, 1) */
+  double theta_rest;        /* rest angle, rad */
+  aj_geometry geometry;
+  aj_gating gating;
+  aj_gravity gravity;
+
+  aj_drive_kind drive;
+  double amplitude;         /* activation amplitude a, >= 0 */
+  double freq;              /* drive frequency f, cycles per unit time, > 0 */
+  double phase;             /* drive phase, rad: s = sin (2 pi f t + phase) */
+  double op_fl, op_ext;     /* constant operating-point activations A_i* */
+
+  double pass_db;           /* rho >= pass_db: regime I (default -3) */
+  double stop_db;           /* rho <= stop_db: regime III (default -20) */
+} aj_params;
+
+/* The defaults of MODEL.md: eta 1000, eta_p 1, mu_j 1, mu_m 1, gamma 1,
+   J 0.1, L_min 0.5, theta_rest pi/2, a 1, f 1, alternating drive. */
+void aj_params_default (aj_params *p);
+
+/* AJ_OK when every field is finite and in range, else GSL_EDOM with
+   *bad_field (if BAD_FIELD is not NULL) set to the field's name. */
+int aj_params_check (const aj_params *p, const char **bad_field);
+
+/* Set or read a numeric field by its name (the field names above, plus
+   "eta_a" for both eta_fl and eta_ext and "lmin" for both L_min).  Angles
+   (theta_rest, phase) are in radians here.  aj_params_set returns GSL_EDOM
+   for a value out of the field's range (P unchanged) and GSL_EINVAL for an
+   unknown name. */
+int aj_params_set (aj_params *p, const char *name, double value);
+int aj_params_get (const aj_params *p, const char *name, double *value);
+
+/* The range a field accepts, in words ("a finite number > 0"), or NULL for
+   an unknown name. */
+const char *aj_params_expect (const char *name);
+
+/* Fixed total capacity (MODEL.md section 1): eta_fl = eta_ext =
+   2 eta_eff / (1 + mu_m), with p->mu_m as it is now.  GSL_EDOM when
+   eta_eff is negative or not finite. */
+int aj_params_set_eta_eff (aj_params *p, double eta_eff);
+
+/* Write every field as "# name = value" lines (angles in degrees, with
+   "_deg" names) so a result records how it was made. */
+void aj_params_fprint (FILE *out, const aj_params *p);
+
+/* ----------------------------------------------------------------- drive */
+
+/* The clip sigma(y): 0 below 0, y on [0, 1], 1 above 1. */
+double aj_clip (double y);
+
+/* Activations A[AJ_FL], A[AJ_EXT] (before clipping, operating point
+   included) of the drive at time t. */
+void aj_drive_activation (const aj_params *p, double t, double A[2]);
+
+/* ----------------------------------------------------------------- model */
+
+/* Net torque T and its analytic partial derivatives at (theta, omega) for
+   the clipped activations u[i] = sigma(A_i).  The model depends on the
+   activations only through u, so d_u are the input gains of MODEL.md
+   section 4. */
+typedef struct
+{
+  double torque;   /* T */
+  double d_theta;  /* dT/dtheta */
+  double d_omega;  /* dT/domega */
+  double d_u[2];   /* dT/du_fl, dT/du_ext */
+} aj_torque;
+
+void aj_model_torque (const aj_params *p, double theta, double omega,
+                      const double u[2], aj_torque *out);
+
+/* The equations of motion in gsl_odeiv2_system form (PARAMS is a
+   const aj_params *): y = (theta, omega), dydt = (omega, T / J); the
+   Jacobian is analytic, and dfdt includes the drive's rate (zero where an
+   activation is clipped).  Both return GSL_SUCCESS. */
+int aj_model_rhs (double t, const double y[], double dydt[], void *params);
+int aj_model_jacobian (double t, const double y[], double *dfdy,
+                       double dfdt[], void *params);
+
+/* ----------------------------------------------- equilibrium, linearisation */
+
+/* The static equilibrium theta* (rad) at the operating point (op_fl, op_ext):
+   T(theta*, 0) = 0 with dT/dtheta < 0, the stable one nearest theta_rest
+   within theta_rest +/- 2 pi, found by a scan and a bracketed Brent solve.
+   AJ_ENOEQUIL when there is none; GSL_EDOM for bad parameters. */
+int aj_equilibrium (const aj_params *p, double *theta_star);
+
+/* The linear model of MODEL.md section 4 about the operating point. */
+typedef struct
+{
+  double theta_star;     /* rad */
+  double k, c;           /* -dT/dtheta, -dT/domega */
+  double b[2];           /* dT/du_fl, dT/du_ext */
+  double inertia;        /* J */
+  gsl_complex pole[2];   /* roots of J s^2 + c s + k; pole[0] has the larger
+                            imaginary part, or the larger real part when
+                            both are real */
+  double wn;             /* sqrt (k / J), rad per unit time */
+  double zeta;           /* c / (2 sqrt (k J)) */
+} aj_linear;
+
+/* Equilibrium and linearisation at P's operating point. */
+int aj_linear_at (const aj_params *p, aj_linear *lin);
+
+/* H_i(j w) = b_i / (J (j w)^2 + c j w + k) at FREQ (cycles per unit time),
+   for input AJ_FL or AJ_EXT; the phase of the result is relative to the
+   input's sine. */
+gsl_complex aj_linear_h (const aj_linear *lin, int input, double freq);
+
+/* Filter regime from rho in dB: 1 (I) when rho >= pass_db, 3 (III) when
+   rho <= stop_db, 2 (II) between, 0 when rho is not a number. */
+int aj_regime (double rho_db, double pass_db, double stop_db);
+
+/* Continuous phase: the value of PHASE (rad) plus a multiple of 2 pi that
+   lies within pi of PREVIOUS. */
+double aj_unwrap (double phase, double previous);
+
+/* -------------------------------------------------------------- spectrum */
+
+/* One harmonic n of a periodic signal x(tau), tau = w t + phase:
+   x = sum_n cos_coef cos (n tau) + sin_coef sin (n tau), and for n >= 1
+   the same term as amp sin (n tau + ph) with amp >= 0 and ph in (-pi, pi].
+   For n = 0, cos_coef is the mean, amp its absolute value, ph 0. */
+typedef struct
+{
+  double cos_coef, sin_coef;
+  double amp, phase;
+} aj_harmonic;
+
+typedef struct aj_spectrum aj_spectrum;
+
+/* A workspace for signals of N samples over one period (N >= 4; a power
+   of two is fastest).  The FFTW plan is made here, once. */
+aj_spectrum *aj_spectrum_alloc (size_t n);
+void aj_spectrum_free (aj_spectrum *sp);
+size_t aj_spectrum_size (const aj_spectrum *sp);
+
+/* Harmonics 0..NHARM of X[0..N-1], sampled at tau_j = 2 pi j / N.
+   GSL_EINVAL when NHARM >= N / 2. */
+int aj_spectrum_harmonics (aj_spectrum *sp, const double x[], size_t nharm,
+                           aj_harmonic h[]);
+
+/* THD = sqrt (sum_{n=2..NHARM} amp_n^2) / amp_1 of H[0..NHARM]. */
+double aj_spectrum_thd (const aj_harmonic h[], size_t nharm);
+
+/* ------------------------------------------------- linear drive response */
+
+/* The linear prediction of theta(t) under P's drive (MODEL.md section 4):
+   the Fourier coefficients U_i[n] of the clipped inputs
+   u_i(t) = sigma(A_i(t)) - sigma(A_i*) are taken once with FFTW, and at
+   each frequency theta_n = sum_i H_i(j n w) U_i[n]. */
+typedef struct aj_response aj_response;
+
+/* A workspace sampling one period at N points (N >= 64, a power of two is
+   fastest; 4096 resolves p2p of clipped drives to about 1e-7 relative). */
+aj_response *aj_response_alloc (size_t n);
+void aj_response_free (aj_response *r);
+
+/* Linearise at P's operating point, sample the clipped inputs and their
+   harmonics, and the rigid reference P_rigid.  Must succeed before
+   aj_response_eval.  With amplitude 0 the small-amplitude limit is used for
+   magnitudes and rho (the response is exactly linear in a near 0). */
+int aj_response_setup (aj_response *r, const aj_params *p);
+
+/* The linearisation found by the last successful setup. */
+const aj_linear *aj_response_linear (const aj_response *r);
+
+/* Input harmonics 0..NHARM of u_i (i = AJ_FL, AJ_EXT), per unit amplitude
+   (divided by a, or the small-amplitude limit when a = 0). */
+int aj_response_input (const aj_response *r, int input, size_t nharm,
+                       aj_harmonic h[]);
+
+/* The linear prediction at one frequency. */
+typedef struct
+{
+  double freq;        /* cycles per unit time */
+  double mag;         /* |theta_1| / a, rad per unit activation */
+  double phase;       /* of theta_1 relative to sin (w t + phase), rad, (-pi, pi] */
+  double p2p;         /* peak-to-peak of theta(t), all harmonics, rad */
+  double mean;        /* DC of theta(t) - theta*, rad */
+  double rho_db;      /* 20 log10 (p2p / P_rigid); NaN when P_rigid = 0 */
+  int regime;         /* aj_regime (rho_db, pass_db, stop_db) */
+} aj_response_point;
+
+/* Evaluate at FREQ; fills H[0..NHARM] (theta's harmonics about theta*, rad)
+   when H is not NULL (NHARM < N / 2).  GSL_EDOM for a bad frequency. */
+int aj_response_eval (aj_response *r, double freq, size_t nharm,
+                      aj_harmonic h[], aj_response_point *pt);
+
+/* P_rigid (rad): the linear p2p of the rigid reference (eta_p = gamma = 0,
+   its own equilibrium, w -> 0).  0 when that reference has no gain. */
+double aj_response_rigid_p2p (const aj_response *r);
+
+/* Operating-point summary of MODEL.md section 4, for aj-linear. */
+typedef struct
+{
+  aj_linear lin;
+  double dc_gain;          /* drive magnitude as f -> 0, rad per unit activation */
+  double bandwidth;        /* first f where the drive magnitude is DC / sqrt 2; NaN if none */
+  double resonance_freq;   /* f of the magnitude peak when zeta < 1/sqrt 2, else NaN */
+  double resonance_peak;   /* the magnitude there, else NaN */
+  double p_rigid;          /* rad */
+  aj_response_point at;    /* the response at p->freq */
+} aj_summary;
+
+int aj_summary_eval (aj_response *r, const aj_params *p, aj_summary *s);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* ASYMJOINT_H */

@@ -1,0 +1,11 @@
+/* drive.h: drive internals shared inside lib/. */
+#ifndef AJ_DRIVE_H
+#define AJ_DRIVE_H
+#include "asymjoint.h"
+
+/* Activations at drive phase tau = w t + phase, for amplitude AMPLITUDE. */
+void aj__drive_at_phase (const aj_params *p, double amplitude, double tau,
+                         double A[2]);
+/* dA_i/dt at time t (before clipping). */
+void aj__drive_rate (const aj_params *p, double t, double dA[2]);
+#endif

@@ -1,0 +1,271 @@
+/* response.c: the linear prediction of theta(t) under a periodic, clipped
+   drive (all harmonics), the rigid reference P_rigid, rho and the regime,
+   and the operating-point summary. */
+#include <config.h>
+#include <math.h>
+#include <stdlib.h>
+#include <fftw3.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include "internal.h"
+#include "drive.h"
+#include "spectrum.h"
+
+/* With a = 0 the response is evaluated at this amplitude and scaled: the
+   clipped inputs are exactly linear in a this close to the operating point. */
+#define LIMIT_AMPLITUDE 1e-6
+
+struct aj_response
+{
+  size_t n;
+  double *signal;              /* n samples over one period */
+  fftw_complex *spec;          /* n/2 + 1 coefficients */
+  fftw_complex *input[2];      /* DFT of the clipped inputs u_i */
+  fftw_plan forward, backward; /* signal -> spec, spec -> signal */
+  aj_params p;
+  aj_linear lin;
+  double a_eff;                /* amplitude used (a, or the limit one) */
+  double scale;                /* 1, or 0 when a = 0: what is reported */
+  double p_rigid_eff;          /* P_rigid at a_eff */
+  int ready;
+};
+
+aj_response *
+aj_response_alloc (size_t n)
+{
+  if (n < 64)
+    return NULL;
+  aj_response *r = calloc (1, sizeof *r);
+  if (r == NULL)
+    return NULL;
+  r->n = n;
+  r->signal = fftw_malloc (n * sizeof *r->signal);
+  r->spec = fftw_malloc ((n / 2 + 1) * sizeof *r->spec);
+  r->input[0] = fftw_malloc ((n / 2 + 1) * sizeof (fftw_complex));
+  r->input[1] = fftw_malloc ((n / 2 + 1) * sizeof (fftw_complex));
+  if (r->signal && r->spec && r->input[0] && r->input[1])
+    {
+      r->forward = fftw_plan_dft_r2c_1d ((int) n, r->signal, r->spec, FFTW_ESTIMATE);
+      r->backward = fftw_plan_dft_c2r_1d ((int) n, r->spec, r->signal, FFTW_ESTIMATE);
+    }
+  if (r->forward == NULL || r->backward == NULL)
+    {
+      aj_response_free (r);
+      return NULL;
+    }
+  return r;
+}
+
+void
+aj_response_free (aj_response *r)
+{
+  if (r == NULL)
+    return;
+  if (r->forward)
+    fftw_destroy_plan (r->forward);
+  if (r->backward)
+    fftw_destroy_plan (r->backward);
+  fftw_free (r->signal);
+  fftw_free (r->spec);
+  fftw_free (r->input[0]);
+  fftw_free (r->input[1]);
+  free (r);
+}
+
+/* Peak-to-peak of a periodic sampled signal, each extremum refined by the
+   parabola through it and its neighbours (error O(h^3) at a smooth peak). */
+static double
+refined_extremum (const double *x, size_t n, size_t i, double sign)
+{
+  double xm = x[(i + n - 1) % n], x0 = x[i], xp = x[(i + 1) % n];
+  double curv = xm - 2 * x0 + xp;
+  if (!(sign * curv < 0))
+    return x0;                 /* flat or kinked: the sample is the extremum */
+  double delta = 0.5 * (xm - xp) / curv;
+  return x0 - 0.25 * (xm - xp) * delta;
+}
+
+static double
+p2p_sampled (const double *x, size_t n)
+{
+  size_t imax = 0, imin = 0;
+  for (size_t i = 1; i < n; i++)
+    {
+      if (x[i] > x[imax])
+        imax = i;
+      if (x[i] < x[imin])
+        imin = i;
+    }
+  return refined_extremum (x, n, imax, 1) - refined_extremum (x, n, imin, -1);
+}
+
+/* theta's complex harmonic X_k = sum_i H_i(j k w) U_i[k], DFT-scaled. */
+static gsl_complex
+theta_dft (const aj_response *r, size_t k, double w)
+{
+  const aj_linear *lin = &r->lin;
+  double kw = (double) k * w;
+  gsl_complex den = gsl_complex_rect (lin->k - lin->inertia * kw * kw, lin->c * kw);
+  gsl_complex num = gsl_complex_rect (
+      lin->b[AJ_FL] * r->input[AJ_FL][k][0] + lin->b[AJ_EXT] * r->input[AJ_EXT][k][0],
+      lin->b[AJ_FL] * r->input[AJ_FL][k][1] + lin->b[AJ_EXT] * r->input[AJ_EXT][k][1]);
+  return gsl_complex_div (num, den);
+}
+
+/* X_n (x = Re sum X_n e^{i n tau}) from a DFT coefficient. */
+static gsl_complex
+coefficient (double re, double im, size_t k, size_t n)
+{
+  double scale = (k == 0 ? 1.0 : 2.0) / (double) n;
+  return gsl_complex_rect (scale * re, scale * im);
+}
+
+int
+aj_response_setup (aj_response *r, const aj_params *p)
+{
+  r->ready = 0;
+  int status = aj_linear_at (p, &r->lin);
+  if (status)
+    return status;
+  r->p = *p;
+  r->a_eff = p->amplitude > 0 ? p->amplitude : LIMIT_AMPLITUDE;
+  r->scale = p->amplitude > 0 ? 1 : 0;
+
+  /* Clipped inputs u_i(tau) = sigma(A_i) - sigma(A_i*) over one period. */
+  size_t n = r->n, nh = n / 2 + 1;
+  double u0[2] = { aj_clip (p->op_fl), aj_clip (p->op_ext) };
+  for (int i = 0; i < 2; i++)
+    {
+      for (size_t j = 0; j < n; j++)
+        {
+          double A[2];
+          aj__drive_at_phase (p, r->a_eff, AJ_TWO_PI * (double) j / (double) n, A);
+          r->signal[j] = aj_clip (A[i]) - u0[i];
+        }
+      fftw_execute (r->forward);
+      for (size_t k = 0; k < nh; k++)
+        r->input[i][k][0] = r->spec[k][0], r->input[i][k][1] = r->spec[k][1];
+    }
+
+  /* The rigid reference: no passive stiffness, no load, its own equilibrium,
+     quasi-static, so theta_rigid(tau) = sum_i b_i u_i(tau) / k. */
+  aj_params rigid = *p;
+  aj_linear rl;
+  rigid.eta_p = rigid.gamma = 0;
+  r->p_rigid_eff = 0;
+  if (aj_linear_at (&rigid, &rl) == AJ_OK && (rl.b[0] != 0 || rl.b[1] != 0))
+    {
+      for (size_t j = 0; j < n; j++)
+        {
+          double A[2];
+          aj__drive_at_phase (p, r->a_eff, AJ_TWO_PI * (double) j / (double) n, A);
+          r->signal[j] = (rl.b[AJ_FL] * (aj_clip (A[AJ_FL]) - u0[AJ_FL])
+                          + rl.b[AJ_EXT] * (aj_clip (A[AJ_EXT]) - u0[AJ_EXT])) / rl.k;
+        }
+      r->p_rigid_eff = p2p_sampled (r->signal, n);
+    }
+  r->ready = 1;
+  return AJ_OK;
+}
+
+const aj_linear *
+aj_response_linear (const aj_response *r)
+{
+  return &r->lin;
+}
+
+int
+aj_response_input (const aj_response *r, int input, size_t nharm,
+                   aj_harmonic h[])
+{
+  if (!r->ready || (input != AJ_FL && input != AJ_EXT) || 2 * nharm >= r->n)
+    AJ_FAIL (GSL_EINVAL);
+  for (size_t k = 0; k <= nharm; k++)
+    {
+      gsl_complex x = coefficient (r->input[input][k][0], r->input[input][k][1], k, r->n);
+      aj__harmonic_from_complex (gsl_complex_mul_real (x, 1 / r->a_eff), (int) k, &h[k]);
+    }
+  return AJ_OK;
+}
+
+double
+aj_response_rigid_p2p (const aj_response *r)
+{
+  return r->p_rigid_eff * r->scale;
+}
+
+int
+aj_response_eval (aj_response *r, double freq, size_t nharm, aj_harmonic h[],
+                  aj_response_point *pt)
+{
+  if (!r->ready || (h != NULL && 2 * nharm >= r->n))
+    AJ_FAIL (GSL_EINVAL);
+  if (!(isfinite (freq) && freq > 0))
+    AJ_FAIL (GSL_EDOM);
+  size_t n = r->n, half = n / 2;
+  double w = AJ_TWO_PI * freq;
+  for (size_t k = 0; k < half; k++)
+    {
+      gsl_complex y = theta_dft (r, k, w);
+      r->spec[k][0] = GSL_REAL (y), r->spec[k][1] = GSL_IMAG (y);
+    }
+  r->spec[half][0] = r->spec[half][1] = 0;  /* Nyquist: negligible, ambiguous */
+
+  gsl_complex x1 = coefficient (r->spec[1][0], r->spec[1][1], 1, n);
+  for (size_t k = 0; h != NULL && k <= nharm; k++)
+    {
+      gsl_complex x = coefficient (r->spec[k][0], r->spec[k][1], k, n);
+      aj__harmonic_from_complex (gsl_complex_mul_real (x, r->scale), (int) k, &h[k]);
+    }
+  pt->freq = freq;
+  pt->mag = gsl_complex_abs (x1) / r->a_eff;
+  /* amp sin (tau + ph) = Re (amp e^{i ph} (-i) e^{i tau}): ph = arg (i X_1). */
+  pt->phase = aj__wrap (gsl_complex_arg (gsl_complex_mul_imag (x1, 1)));
+  pt->mean = r->spec[0][0] / (double) n * r->scale;
+
+  fftw_execute (r->backward);   /* destroys spec; theta_j = signal_j / n */
+  double p2p_eff = p2p_sampled (r->signal, n) / (double) n;
+  pt->p2p = p2p_eff * r->scale;
+  pt->rho_db = r->p_rigid_eff > 0 ? 20 * log10 (p2p_eff / r->p_rigid_eff) : NAN;
+  pt->regime = aj_regime (pt->rho_db, r->p.pass_db, r->p.stop_db);
+  return AJ_OK;
+}
+
+int
+aj_summary_eval (aj_response *r, const aj_params *p, aj_summary *s)
+{
+  int status = aj_response_setup (r, p);
+  if (status)
+    return status;
+  const aj_linear *lin = &r->lin;
+  double k = lin->k, c = lin->c, J = lin->inertia;
+  s->lin = *lin;
+
+  /* Every input shares the denominator D(jw) = k - J w^2 + j c w, so the
+     drive magnitude is |B| / |D| with B = sum_i b_i U_i[1] / a. */
+  gsl_complex b = gsl_complex_rect (0, 0);
+  for (int i = 0; i < 2; i++)
+    b = gsl_complex_add (b, gsl_complex_mul_real (
+            coefficient (r->input[i][1][0], r->input[i][1][1], 1, r->n),
+            lin->b[i] / r->a_eff));
+  double bmag = gsl_complex_abs (b);
+  s->dc_gain = bmag / k;
+
+  /* Half power: |D|^2 = 2 k^2, a quadratic in W = w^2 with one positive root;
+     the form is chosen to avoid cancellation. */
+  double q = c * c - 2 * k * J, disc = sqrt (q * q + 4 * J * J * k * k);
+  double W = q > 0 ? 2 * k * k / (q + disc) : (disc - q) / (2 * J * J);
+  s->bandwidth = bmag > 0 ? sqrt (W) / AJ_TWO_PI : NAN;
+
+  if (lin->zeta < 1 / sqrt (2.0))
+    {
+      double wr = sqrt (k / J - c * c / (2 * J * J));
+      s->resonance_freq = wr / AJ_TWO_PI;
+      s->resonance_peak = bmag / hypot (k - J * wr * wr, c * wr);
+    }
+  else
+    s->resonance_freq = s->resonance_peak = NAN;
+
+  s->p_rigid = aj_response_rigid_p2p (r);
+  return aj_response_eval (r, p->freq, 0, NULL, &s->at);
+}

@@ -1,0 +1,40 @@
+/* status.c: messages for status codes, and the single error exit. */
+#include <config.h>
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include "internal.h"
+
+const char *
+aj_strerror (int status)
+{
+  switch (status)
+    {
+    case AJ_ENOEQUIL:
+      return "no stable equilibrium near the rest angle";
+    case AJ_ENOTSTABLE:
+      return "the operating point is not a stable equilibrium";
+    case AJ_ESYNTAX:
+      return "cannot parse the value";
+    default:
+      return gsl_strerror (status);
+    }
+}
+
+const char *
+aj_version (void)
+{
+  return PACKAGE_VERSION;
+}
+
+int
+aj__fail (int status)
+{
+  return status;
+}
+
+double
+aj__wrap (double phase)
+{
+  double w = remainder (phase, AJ_TWO_PI);
+  return w <= -AJ_PI ? w + AJ_TWO_PI : w;
+}

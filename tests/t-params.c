@@ -1,0 +1,127 @@
+/* t-params: defaults of MODEL.md section 1, range checks that name the
+   field, setting by name, the eta_eff rule, the reproducible header. */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "asymjoint.h"
+#include "tap.h"
+
+static int
+rejected (const char *field, double value)
+{
+  aj_params p;
+  const char *bad = NULL;
+  aj_params_default (&p);
+  int set = aj_params_set (&p, field, value);
+  /* Poke the value in directly too: the check must catch it by name. */
+  double *slot = NULL;
+  if (!strcmp (field, "inertia")) slot = &p.inertia;
+  else if (!strcmp (field, "mu_m")) slot = &p.mu_m;
+  else if (!strcmp (field, "lmin_fl")) slot = &p.lmin_fl;
+  else if (!strcmp (field, "eta_p")) slot = &p.eta_p;
+  else if (!strcmp (field, "freq")) slot = &p.freq;
+  else if (!strcmp (field, "amplitude")) slot = &p.amplitude;
+  else if (!strcmp (field, "gamma")) slot = &p.gamma;
+  else if (!strcmp (field, "theta_rest")) slot = &p.theta_rest;
+  if (slot)
+    *slot = value;
+  return set == GSL_EDOM && aj_params_check (&p, &bad) == GSL_EDOM
+         && bad != NULL && strcmp (bad, field) == 0;
+}
+
+int
+main (void)
+{
+  aj_params p;
+  const char *bad = "unset";
+  double v;
+  plan (33);
+
+  aj_params_default (&p);
+  ok (aj_params_check (&p, &bad) == AJ_OK && bad == NULL, "defaults pass the check");
+  ok (p.eta_fl == 1000 && p.eta_ext == 1000 && p.eta_p == 1 && p.mu_j == 1
+      && p.mu_m == 1 && p.gamma == 1 && p.inertia == 0.1, "model defaults of MODEL.md");
+  ok (p.lmin_fl == 0.5 && p.lmin_ext == 0.5 && fabs (p.theta_rest - M_PI / 2) < 1e-15
+      && p.amplitude == 1 && p.freq == 1, "L_min, theta_rest, a, f defaults");
+  ok (p.geometry == AJ_GEOMETRY_EXCURSION && p.gating == AJ_GATING_NONE
+      && p.gravity == AJ_GRAVITY_HANGING && p.drive == AJ_DRIVE_ALTERNATING,
+      "default conventions and drive");
+
+  ok (rejected ("inertia", 0), "J = 0 rejected and named");
+  ok (rejected ("inertia", -0.3), "J < 0 rejected");
+  ok (rejected ("mu_m", 0), "mu_m = 0 rejected");
+  ok (rejected ("lmin_fl", 1), "L_min = 1 rejected");
+  ok (rejected ("eta_p", -1e-9), "negative eta_p rejected");
+  ok (rejected ("freq", 0), "f = 0 rejected");
+  ok (rejected ("amplitude", -0.5), "negative amplitude rejected");
+  ok (rejected ("gamma", NAN), "NaN gamma rejected");
+  ok (rejected ("theta_rest", INFINITY), "infinite theta_rest rejected");
+
+  aj_params_default (&p);
+  p.stop_db = -2;
+  ok (aj_params_check (&p, &bad) == GSL_EDOM && strcmp (bad, "stop_db") == 0,
+      "stop_db above pass_db rejected");
+  aj_params_default (&p);
+  p.geometry = (aj_geometry) 7;
+  ok (aj_params_check (&p, &bad) == GSL_EDOM && strcmp (bad, "geometry") == 0,
+      "bad enumeration rejected and named");
+
+  aj_params_default (&p);
+  ok (aj_params_set (&p, "eta_a", 37.5) == AJ_OK && p.eta_fl == 37.5 && p.eta_ext == 37.5,
+      "eta_a sets both muscles");
+  ok (aj_params_set (&p, "lmin", 0.27) == AJ_OK && p.lmin_fl == 0.27 && p.lmin_ext == 0.27,
+      "lmin sets both muscles");
+  ok (aj_params_set (&p, "inertia", -1) == GSL_EDOM && p.inertia == 0.1,
+      "an out-of-range set leaves the field unchanged");
+  ok (aj_params_set (&p, "no_such", 1) == GSL_EINVAL, "unknown name is EINVAL");
+  ok (aj_params_get (&p, "lmin_ext", &v) == AJ_OK && v == 0.27, "get by name");
+  ok (aj_params_expect ("mu_m") && strstr (aj_params_expect ("mu_m"), "> 0"),
+      "expected range is described");
+  ok (aj_params_expect ("lmin") && strstr (aj_params_expect ("lmin"), "[0, 1)"),
+      "expected range of an alias");
+
+  aj_params_default (&p);
+  p.mu_m = 3.7;
+  ok (aj_params_set_eta_eff (&p, 1234) == AJ_OK, "eta_eff accepted");
+  is_rel (p.eta_fl, 2 * 1234 / 4.7, 1e-15, "eta_eff rule, flexor");
+  is_rel (p.eta_ext, 2 * 1234 / 4.7, 1e-15, "eta_eff rule, extensor");
+  ok (aj_params_set_eta_eff (&p, -1) == GSL_EDOM, "negative eta_eff rejected");
+
+  ok (aj_name_lookup (aj_drive_names, "cocontract") == AJ_DRIVE_COCONTRACT
+      && aj_name_lookup (aj_gating_names, "activation") == AJ_GATING_ACTIVATION
+      && aj_name_lookup (aj_geometry_names, "Printed") == -1,
+      "names looked up exactly");
+
+  /* The header round-trips every value exactly. */
+  aj_params_default (&p);
+  p.inertia = 0.1 + 1e-16 * 3;
+  p.theta_rest = 1.234567890123;
+  FILE *f = tmpfile ();
+  aj_params_fprint (f, &p);
+  rewind (f);
+  char line[200];
+  double inertia = 0, rest = 0;
+  int lines = 0, gating = 0;
+  while (fgets (line, sizeof line, f))
+    {
+      lines++;
+      sscanf (line, "# inertia = %lf", &inertia);
+      sscanf (line, "# theta_rest_deg = %lf", &rest);
+      gating |= strcmp (line, "# gating = none\n") == 0;
+    }
+  fclose (f);
+  ok (inertia == p.inertia, "inertia round-trips through the header");
+  is_rel (rest * M_PI / 180, p.theta_rest, 1e-15, "theta_rest printed in degrees");
+  ok (gating && lines == 21, "conventions printed by name, one line per field");
+
+  ok (strcmp (aj_strerror (AJ_ENOEQUIL), aj_strerror (AJ_ENOTSTABLE)) != 0
+      && strcmp (aj_strerror (AJ_ESYNTAX), aj_strerror (GSL_EDOM)) != 0,
+      "every code has its own message");
+  ok (aj_strerror (GSL_EMAXITER) != NULL && strlen (aj_strerror (GSL_EMAXITER)) > 0,
+      "GSL codes pass through aj_strerror");
+  ok (strcmp (aj_version (), PACKAGE_VERSION) == 0, "aj_version");
+  return exit_status ();
+}
