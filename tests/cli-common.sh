@@ -1,1 +1,115 @@
-echo 1..0
+# cli-common.sh: the contract every tool shares (CLI.md): --help, --version,
+# and bad input exits 2 with one line on stderr and nothing on stdout.
+. "$top_srcdir/tests/lib.sh"
+
+TOOLS="aj-linear aj-bode"
+
+# Bad values for the shared options: non-numeric, nan, inf, trailing junk,
+# out of MODEL.md's ranges, overflow, unknown names and options.
+COMMON_BAD='
+--inertia abc
+--inertia nan
+--inertia inf
+--inertia 0
+--inertia -1
+--inertia 0.1x
+--inertia 1e999
+--inertia=
+--lmin 1
+--lmin-fl -0.1
+--lmin-ext 1.5
+--mu-m 0
+--mu-m -2
+--mu-j -1
+--eta-a -5
+--eta-fl nan
+--eta-ext inf
+--eta-p -1
+--eta-eff -3
+--gamma -0.1
+--amplitude -1
+--freq 0
+--freq -inf
+--theta-rest nan
+--phase inf
+--op-fl nan
+--op-ext x
+--pass-db nan
+--stop-db 0
+--geometry curved
+--gating Activation
+--gravity none
+--drive none
+--drive sine
+--bogus
+-x
+--inertia
+--eta-eff 100 --eta-a 10
+--eta-fl 10 --eta-eff 100
+stray
+'
+
+for tool in $TOOLS; do
+  run "$tool" --help
+  ok $(( status != 0 || ! $(grep -c '^Usage:' "$TMP/out") || $(wc -c < "$TMP/err") )) \
+    "$tool --help: usage on stdout, exit 0"
+  run "$tool" --version
+  grep -q "^$tool (asymjoint) [0-9]" "$TMP/out"
+  ok $(( $? || status )) "$tool --version"
+
+  printf '%s\n' "$COMMON_BAD" | while IFS= read -r args; do
+    [ -n "$args" ] || continue
+    # shellcheck disable=SC2086  # the arguments are meant to split
+    run "$tool" $args
+    lines=$(wc -l < "$TMP/err")
+    bytes=$(wc -c < "$TMP/out")
+    named=$(grep -c "^$tool: " "$TMP/err")
+    if [ "$status" -eq 2 ] && [ "$lines" -eq 1 ] && [ "$bytes" -eq 0 ] && [ "$named" -eq 1 ]; then
+      echo "ok - $tool $args: exit 2, one line"
+    else
+      echo "not ok - $tool $args: status $status, $lines stderr lines, $bytes stdout bytes"
+      sed 's/^/# /' "$TMP/err"
+    fi
+  done > "$TMP/bad"
+  while IFS= read -r line; do
+    case $line in
+      "ok - "*) ok 0 "${line#ok - }" ;;
+      "not ok - "*) ok 1 "${line#not ok - }" ;;
+      *) echo "$line" ;;
+    esac
+  done < "$TMP/bad"
+done
+
+# The message names the option, the value and what was expected.
+run aj-bode --inertia 0
+grep -q "^aj-bode: --inertia: invalid value '0' (expected a finite number > 0)" "$TMP/err"
+ok $? "the message names the option, the value and the range"
+run aj-linear --eta-eff 100 --eta-a 10
+grep -q "conflicts with --eta-a" "$TMP/err"
+ok $? "--eta-eff with --eta-a is refused with a reason"
+
+# aj-bode's own options.
+for args in "--points 0" "--points 1.5" "--points -3" "--points 99999999999" "--fmin 0" \
+            "--fmax -1" "--fmin abc" "--fmin 10 --fmax 1" "--input both" "--input"; do
+  # shellcheck disable=SC2086
+  run aj-bode $args
+  ok $(( status != 2 || $(wc -l < "$TMP/err") != 1 || $(wc -c < "$TMP/out") )) \
+    "aj-bode $args: exit 2, one line, no output"
+done
+
+# -o replaces the file only on success, and a bad directory is an I/O error.
+echo old > "$TMP/kept"
+run aj-bode --inertia 0 -o "$TMP/kept"
+ok $(( status != 2 || $(cat "$TMP/kept" | grep -c '^old$') != 1 )) "a failed run leaves -o's file alone"
+ok $(ls "$TMP" | grep -c 'tmp') "no temporary left behind"
+run aj-bode --fmin 1 --fmax 10 --points 3 -o "$TMP/new.dat"
+ok $(( status || $(grep -vc '^#' "$TMP/new.dat") != 3 )) "-o writes the rows"
+run aj-bode -o "$TMP/no/such/dir/x.dat"
+ok $(( status != 1 )) "an unwritable -o is exit 1"
+if [ -w /dev/full ]; then
+  "$BIN/aj-bode" > /dev/full 2> "$TMP/err"
+  ok $(( $? != 1 )) "a write error (/dev/full) is exit 1"
+else
+  skip "a write error (/dev/full) is exit 1" "no /dev/full"
+fi
+done_testing

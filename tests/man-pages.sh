@@ -1,1 +1,30 @@
-echo 1..0
+# man-pages.sh: every page renders without groff warnings, and every long
+# option a tool's --help lists is documented in its man page.
+. "$top_srcdir/tests/lib.sh"
+
+for page in aj-linear.1 aj-bode.1 libasymjoint.3 asymjoint.7; do
+  f="$top_srcdir/man/$page"
+  if [ -n "${GROFF:-}" ] && command -v "$GROFF" > /dev/null; then
+    "$GROFF" -man -ww -z "$f" > "$TMP/groff" 2>&1
+    ok $(( $? || $(wc -c < "$TMP/groff") )) "$page renders without warnings"
+    sed 's/^/# /' "$TMP/groff"
+  else
+    skip "$page renders" "groff not found"
+  fi
+done
+
+for tool in aj-linear aj-bode; do
+  "$BIN/$tool" --help | grep -o -- '--[a-z][a-z-]*' | sort -u > "$TMP/opts"
+  missing=""
+  while read -r opt; do
+    grep -q -- "$(echo "$opt" | sed 's/-/\\\\-/g')" "$top_srcdir/man/$tool.1" || missing="$missing $opt"
+  done < "$TMP/opts"
+  [ -z "$missing" ]
+  ok $? "$tool.1 documents every option of --help${missing:+ (missing:$missing)}"
+  # and the page mentions no option that the tool does not have
+  sed 's/\\-/-/g' "$top_srcdir/man/$tool.1" | grep -o -- '--[a-z][a-z-]*' | sort -u > "$TMP/manopts"
+  extra=$(comm -13 "$TMP/opts" "$TMP/manopts" | tr '\n' ' ')
+  [ -z "$extra" ]
+  ok $? "$tool.1 documents only options the tool has${extra:+ (extra: $extra)}"
+done
+done_testing
