@@ -10,7 +10,8 @@ include_HEADERS = lib/asymjoint.h
 lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
 	lib/status.c lib/params.c lib/drive.c lib/model.c lib/equilibrium.c \
-	lib/linear.c lib/spectrum.c lib/response.c
+	lib/linear.c lib/spectrum.c lib/response.c \
+	lib/sim.h lib/simulate.c lib/steady.c
 lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_libasymjoint_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
 	-export-symbols-regex '^aj_[a-z]'
@@ -19,10 +20,12 @@ pkgconfig_DATA = asymjoint.pc
 # ------------------------------------------------------------------ tools
 noinst_LIBRARIES = bin/libcli.a
 bin_libcli_a_SOURCES = bin/cli.c bin/cli.h
-bin_PROGRAMS = bin/aj-linear bin/aj-bode
+bin_PROGRAMS = bin/aj-linear bin/aj-bode bin/aj-sweep bin/aj-sim
 LDADD = bin/libcli.a lib/libasymjoint.la $(GSL_LIBS) -lm
 bin_aj_linear_SOURCES = bin/aj-linear.c
 bin_aj_bode_SOURCES = bin/aj-bode.c
+bin_aj_sweep_SOURCES = bin/aj-sweep.c
+bin_aj_sim_SOURCES = bin/aj-sim.c
 
 dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/libasymjoint.3 man/asymjoint.7
 
@@ -31,7 +34,7 @@ check_LIBRARIES = tests/libtap.a
 tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
-	tests/t-spectrum tests/t-response
+	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -39,6 +42,8 @@ tests_t_equilibrium_LDADD = $(TEST_LDADD)
 tests_t_linear_LDADD = $(TEST_LDADD)
 tests_t_spectrum_LDADD = $(TEST_LDADD)
 tests_t_response_LDADD = $(TEST_LDADD)
+tests_t_simulate_LDADD = $(TEST_LDADD)
+tests_t_steady_LDADD = $(TEST_LDADD)
 examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \

@@ -40,6 +40,12 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
   cli->eta_eff = NAN;
   cli->csv_first = 1;
   aj_params_default (&cli->p);
+  aj_sim_options_default (&cli->sim);
+  aj_steady_options defaults;
+  aj_steady_options_default (&defaults, &cli->p);
+  cli->max_periods = defaults.max_periods;
+  cli->steady_tol = defaults.tol;
+  cli->harmonics = defaults.nharm;
   gsl_set_error_handler_off ();
   opterr = 0;                   /* we word getopt's errors ourselves */
 }
@@ -208,6 +214,28 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
         cli->p.drive = d;
         return 1;
       }
+    case AJ_OPT_STEPPER:
+      cli->sim.stepper = aj_cli_choice (cli, "--stepper", arg, aj_stepper_names);
+      return 1;
+    case AJ_OPT_RTOL:
+      cli->sim.rtol = aj_cli_double (cli, "--rtol", arg);
+      if (!(cli->sim.rtol > 0 && cli->sim.rtol < 1))
+        bad_value (cli, "--rtol", arg, "a number in (0, 1)");
+      return 1;
+    case AJ_OPT_ATOL:
+      cli->sim.atol = aj_cli_double (cli, "--atol", arg);
+      if (!(cli->sim.atol >= 0))
+        bad_value (cli, "--atol", arg, "a finite number >= 0");
+      return 1;
+    case AJ_OPT_MAX_PERIODS:
+      cli->max_periods = aj_cli_count (cli, "--max-periods", arg, 1, 100000000);
+      return 1;
+    case AJ_OPT_STEADY_TOL:
+      cli->steady_tol = aj_cli_positive (cli, "--steady-tol", arg);
+      return 1;
+    case AJ_OPT_HARMONICS:
+      cli->harmonics = aj_cli_count (cli, "--harmonics", arg, 1, AJ_MAX_HARMONICS);
+      return 1;
     case ':':
       aj_cli_usage_error (cli, "option '%s' needs a value", argv[optind - 1]);
     case '?':
@@ -269,6 +297,45 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
 }
 
 void
+aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
+                       aj_steady_options *o)
+{
+  aj_steady_options_default (o, p);
+  o->max_periods = cli->max_periods;
+  o->tol = cli->steady_tol;
+  o->nharm = cli->harmonics;
+}
+
+void
+aj_cli_help_sim (FILE *out)
+{
+  fputs (
+"Simulation (GSL odeiv2):\n"
+"      --stepper NAME   rk8pd (default), rkf45, rkck, rk4, rk2, rk4imp, rk2imp,\n"
+"                       rk1imp, bsimp, msadams, msbdf (implicit ones use the\n"
+"                       analytic Jacobian)\n"
+"      --rtol X         relative tolerance per step, in (0, 1) (1e-10)\n"
+"      --atol X         absolute tolerance per step, >= 0 (1e-12)\n"
+"      --max-periods N  periods allowed to reach the steady state (20000)\n"
+"      --steady-tol X   period-to-period convergence, relative to the\n"
+"                       motion's peak-to-peak (1e-9)\n"
+"      --harmonics K    harmonics measured, 1..64 (8)\n",
+         out);
+}
+
+void
+aj_cli_progress (struct aj_cli *cli, size_t done, size_t total)
+{
+  if (cli->quiet || !isatty (STDERR_FILENO))
+    return;
+  if (done < total)
+    fprintf (stderr, "\r%s: %zu/%zu", cli->prog, done, total);
+  else
+    fprintf (stderr, "\r%*s\r", (int) strlen (cli->prog) + 24, "");
+  fflush (stderr);
+}
+
+void
 aj_cli_help_common (FILE *out)
 {
   fputs (
@@ -318,6 +385,10 @@ aj_cli_header (struct aj_cli *cli)
   aj_params_fprint (cli->out, &cli->p);
   if (!isnan (cli->eta_eff))
     fprintf (cli->out, "# eta_eff = %.17g\n", cli->eta_eff);
+  if (cli->simulates)
+    fprintf (cli->out, "# stepper = %s\n# rtol = %g\n# atol = %g\n# max_periods = %lu\n"
+             "# steady_tol = %g\n# harmonics = %zu\n", aj_stepper_names[cli->sim.stepper],
+             cli->sim.rtol, cli->sim.atol, cli->max_periods, cli->steady_tol, cli->harmonics);
 }
 
 void

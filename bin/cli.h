@@ -15,6 +15,8 @@ enum
 {
   AJ_OPT_HELP = 256, AJ_OPT_VERSION, AJ_OPT_CSV, AJ_OPT_QUIET, AJ_OPT_STRICT,
   AJ_OPT_ETA_EFF, AJ_OPT_GEOMETRY, AJ_OPT_GATING, AJ_OPT_GRAVITY, AJ_OPT_DRIVE,
+  AJ_OPT_STEPPER, AJ_OPT_RTOL, AJ_OPT_ATOL, AJ_OPT_MAX_PERIODS,
+  AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS,
   AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
   AJ_CLI_TOOL = 512
 };
@@ -55,6 +57,15 @@ enum
   { "drive", required_argument, NULL, AJ_OPT_DRIVE }, \
   AJ_CLI_PARAM_OPTIONS
 
+/* Tools that simulate take these too. */
+#define AJ_CLI_SIM_LONGOPTS \
+  { "stepper", required_argument, NULL, AJ_OPT_STEPPER }, \
+  { "rtol", required_argument, NULL, AJ_OPT_RTOL }, \
+  { "atol", required_argument, NULL, AJ_OPT_ATOL }, \
+  { "max-periods", required_argument, NULL, AJ_OPT_MAX_PERIODS }, \
+  { "steady-tol", required_argument, NULL, AJ_OPT_STEADY_TOL }, \
+  { "harmonics", required_argument, NULL, AJ_OPT_HARMONICS }
+
 /* getopt_long's short options; a leading ':' lets us word the errors. */
 #define AJ_CLI_SHORTOPTS ":o:"
 
@@ -69,6 +80,11 @@ struct aj_cli
   double eta_eff;            /* NaN unless --eta-eff was given */
   const char *eta_option;    /* the last --eta-a/--eta-fl/--eta-ext given */
   int csv_first;             /* no field written on the current CSV row yet */
+  int simulates;             /* the tool takes AJ_CLI_SIM_LONGOPTS */
+  aj_sim_options sim;        /* integrator settings */
+  unsigned long max_periods; /* steady-state settings, applied by */
+  double steady_tol;         /* aj_cli_steady_options */
+  size_t harmonics;
 };
 
 /* Defaults, GSL's aborting error handler off. */
@@ -82,6 +98,16 @@ int aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
 /* After the options: apply --eta-eff, check the set, reject stray operands,
    open the output.  Exits 2 on a usage error. */
 void aj_cli_ready (struct aj_cli *cli, int argc, char **argv);
+
+/* The steady-state options for the current parameters and the tool's
+   --max-periods, --steady-tol, --harmonics. */
+void aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
+                            aj_steady_options *o);
+/* Print the simulation part of --help. */
+void aj_cli_help_sim (FILE *out);
+/* Progress on stderr when it is a terminal and --quiet is not given:
+   "PROG: DONE/TOTAL", erased when DONE == TOTAL. */
+void aj_cli_progress (struct aj_cli *cli, size_t done, size_t total);
 
 /* Strict numbers: the whole string, finite; exit 2 with one line otherwise. */
 double aj_cli_double (struct aj_cli *cli, const char *opt, const char *arg);

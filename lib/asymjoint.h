@@ -32,6 +32,9 @@ enum
   AJ_ENOEQUIL,    /* no stable static equilibrium in the searched range */
   AJ_ENOTSTABLE,  /* the operating point is not a stable equilibrium */
   AJ_ESYNTAX,     /* a name or value could not be parsed */
+  AJ_ENOCONVERGE, /* no periodic steady state within the period cap */
+  AJ_ETIMECAP,    /* the simulated-time cap was reached */
+  AJ_ESPIN,       /* no steady state: the joint spins through full turns */
   AJ_ELAST
 };
 
@@ -283,6 +286,147 @@ typedef struct
 } aj_summary;
 
 int aj_summary_eval (aj_response *r, const aj_params *p, aj_summary *s);
+
+/* ------------------------------------------------------------ simulation */
+
+#include <gsl/gsl_odeiv2.h>
+
+/* GSL's odeiv2 steppers by name, indexed by aj_stepper. */
+typedef enum
+{
+  AJ_STEPPER_RK8PD, AJ_STEPPER_RKF45, AJ_STEPPER_RKCK, AJ_STEPPER_RK4,
+  AJ_STEPPER_RK2, AJ_STEPPER_RK4IMP, AJ_STEPPER_RK2IMP, AJ_STEPPER_RK1IMP,
+  AJ_STEPPER_BSIMP, AJ_STEPPER_MSADAMS, AJ_STEPPER_MSBDF
+} aj_stepper;
+/* "rk8pd", "rkf45", "rkck", "rk4", "rk2", "rk4imp", "rk2imp", "rk1imp",
+   "bsimp", "msadams", "msbdf", NULL. */
+extern const char *const aj_stepper_names[];
+/* 1 for the implicit steppers (they use the analytic Jacobian). */
+int aj_stepper_is_implicit (aj_stepper st);
+
+typedef struct
+{
+  aj_stepper stepper;       /* default rk8pd */
+  double rtol, atol;        /* GSL's eps_rel, eps_abs (1e-10, 1e-12) */
+  double h0;                /* first step, 0: a hundredth of hmax or 1e-3 */
+  double hmax;              /* largest step, 0: a 32nd of the drive period
+                               (keeps dense output accurate to ~1e-9) */
+  unsigned long max_steps;  /* steps allowed after each reset (5e6) */
+  double max_time;          /* simulated time allowed after each reset (1e7) */
+} aj_sim_options;
+
+void aj_sim_options_default (aj_sim_options *o);
+
+typedef struct aj_sim aj_sim;
+
+/* A workspace integrating P's model (copied) with the stepper of O.
+   NULL when out of memory or when P or O is invalid (check them first:
+   aj_params_check, aj_sim_options_check). */
+aj_sim *aj_sim_alloc (const aj_params *p, const aj_sim_options *o);
+/* The same around any 2-dimensional system (its function, Jacobian and
+   params are used as given); hmax = 0 there means no cap. */
+aj_sim *aj_sim_alloc_system (const gsl_odeiv2_system *sys, const aj_sim_options *o);
+void aj_sim_free (aj_sim *s);
+int aj_sim_options_check (const aj_sim_options *o, const char **bad_field);
+
+/* Replace the model's parameters (same stepper; the caller resets after). */
+int aj_sim_set_params (aj_sim *s, const aj_params *p);
+/* Start at time T0 from Y0, with fresh step-size history and counters. */
+int aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM]);
+/* The current time and state. */
+double aj_sim_time (const aj_sim *s);
+void aj_sim_state (const aj_sim *s, double y[AJ_DIM]);
+
+/* One accepted step, with what a quintic Hermite interpolant needs: the
+   state, its first and second time derivatives at both ends. */
+typedef struct
+{
+  double t0, t1;
+  double y0[AJ_DIM], dy0[AJ_DIM], ddy0[AJ_DIM];
+  double y1[AJ_DIM], dy1[AJ_DIM], ddy1[AJ_DIM];
+} aj_sim_segment;
+
+/* Dense output: the interpolated state at t in [seg->t0, seg->t1]. */
+void aj_sim_segment_eval (const aj_sim_segment *seg, double t, double y[AJ_DIM]);
+/* The state at t in [seg->t0, seg->t1] to the integrator's own accuracy:
+   one step of an auxiliary stepper from the segment's start. */
+int aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t,
+                          double y[AJ_DIM]);
+
+/* Called after every accepted step; a non-zero return stops the run and is
+   returned by aj_sim_run. */
+typedef int (*aj_sim_observer) (aj_sim *s, const aj_sim_segment *seg, void *data);
+
+/* Integrate to T_END with the integrator's own steps (hitting T_END
+   exactly), calling OBS (may be NULL) after each.  GSL_EMAXITER past
+   max_steps, AJ_ETIMECAP past max_time, a GSL code when a step fails. */
+int aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data);
+
+/* Integrate to T_END, filling Y (N x AJ_DIM) at the sorted times TIMES
+   (each in [current time, T_END]) by dense output. */
+int aj_sim_sample (aj_sim *s, double t_end, const double times[], size_t n,
+                   double y[]);
+
+/* Work done since the last reset. */
+typedef struct
+{
+  unsigned long steps, rhs_evals, jac_evals;
+} aj_sim_stats;
+void aj_sim_stats_get (const aj_sim *s, aj_sim_stats *st);
+
+/* ---------------------------------------------------- periodic steady state */
+
+#define AJ_MAX_HARMONICS 64
+
+typedef struct
+{
+  double freq;              /* drive frequency, cycles per unit time */
+  double phase;             /* drive phase, rad: harmonics are relative to
+                               sin (n (w t + phase)) */
+  double reference;         /* angle that ext, fl and bias are measured from */
+  double tol;               /* period-map convergence, relative to the
+                               motion's peak-to-peak (1e-9): on theta and
+                               omega / w, with the remaining transient
+                               extrapolated from the contraction per period */
+  double atol;              /* and an absolute floor, rad (1e-15) */
+  unsigned long max_periods;/* periods integrated before giving up (20000) */
+  size_t samples;           /* samples per measured period for FFTW (256) */
+  size_t nharm;             /* harmonics 1..nharm measured (8) */
+} aj_steady_options;
+
+/* Defaults, with freq, phase and reference (theta_rest) from P. */
+void aj_steady_options_default (aj_steady_options *o, const aj_params *p);
+
+typedef struct
+{
+  unsigned long periods;    /* periods integrated to reach the steady state */
+  double p2p;               /* max - min of theta over one period, rad */
+  double max, min;          /* extrema, rad, located where omega = 0 */
+  double ext, fl;           /* max - reference, reference - min */
+  double mean, bias;        /* mean of theta, and mean - reference */
+  double thd;
+  size_t nharm;
+  aj_harmonic h[AJ_MAX_HARMONICS + 1];   /* theta's harmonics 0..nharm */
+  double turns;             /* full turns per period of a spinning state, else 0 */
+  int spins;                /* 1 when the orbit spins (p2p >= 2 pi or drifts by turns) */
+  double y0[AJ_DIM];        /* state at the start of the measured period */
+  double t0;                /* its time */
+} aj_steady;
+
+typedef struct aj_steady_ws aj_steady_ws;
+/* Buffers and the FFTW plan for O->samples points, made once. */
+aj_steady_ws *aj_steady_ws_alloc (size_t samples);
+void aj_steady_ws_free (aj_steady_ws *w);
+
+/* From S's current state, integrate period by period until two successive
+   period-boundary states agree (O->tol), then measure one period.
+   AJ_ENOCONVERGE when O->max_periods pass first, AJ_ESPIN when in that
+   time the joint also turned through 2 pi or more (out->spins is then 1);
+   the integration's own errors pass through.  A periodic orbit that spins
+   (advancing by whole turns, possible when eta_p = 0, or with p2p >= 2 pi)
+   is measured and flagged. */
+int aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o,
+                     aj_steady *out);
 
 #ifdef __cplusplus
 }

@@ -10,9 +10,11 @@ void
 aj_model_torque (const aj_params *p, double theta, double omega,
                  const double u[2], aj_torque *out)
 {
-  /* The geometry is written for theta_rest = pi/2: relabel (MODEL.md 1). */
-  double th = theta - p->theta_rest + AJ_PI / 2;
-  double sn = sin (th), cs = cos (th);
+  /* The geometry is written for theta_rest = pi/2: relabel (MODEL.md 1),
+     th = theta - theta_rest + pi/2, with sin th and cos th from the
+     deviation so that they are exact at rest. */
+  double dev = theta - p->theta_rest;
+  double sn = cos (dev), cs = -sin (dev);
   int printed = p->geometry == AJ_GEOMETRY_PRINTED;
   double len[2] = { printed ? -cs : 1 - cs, printed ? cs : 1 + cs };
   double dlen[2] = { sn, -sn };             /* dL_i/dtheta; rate = dlen omega */
@@ -40,7 +42,6 @@ aj_model_torque (const aj_params *p, double theta, double omega,
       out->d_u[i] = scale[i] * f_u * arm[i];
     }
 
-  double dev = theta - p->theta_rest;
   double load_angle = p->gravity == AJ_GRAVITY_PRINTED ? theta : dev;
   out->torque = muscle - p->eta_p * dev - omega - p->gamma * sin (load_angle);
   out->d_theta = d_theta - p->eta_p - p->gamma * cos (load_angle);

@@ -15,6 +15,12 @@ aj_strerror (int status)
       return "the operating point is not a stable equilibrium";
     case AJ_ESYNTAX:
       return "cannot parse the value";
+    case AJ_ENOCONVERGE:
+      return "no periodic steady state within the period cap";
+    case AJ_ESPIN:
+      return "no periodic steady state: the joint spins through full turns";
+    case AJ_ETIMECAP:
+      return "simulated-time cap reached";
     default:
       return gsl_strerror (status);
     }

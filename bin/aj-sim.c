@@ -1,0 +1,145 @@
+/* aj-sim: a time series of the nonlinear model under the drive. */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+#define PI 3.14159265358979323846
+#define DEG (180 / PI)
+
+enum { OPT_PERIODS = AJ_CLI_TOOL, OPT_SAMPLES, OPT_THETA0, OPT_OMEGA0, OPT_STEADY };
+
+static struct aj_cli cli;
+
+static void
+usage (int status)
+{
+  if (status != AJ_EXIT_OK)
+    aj_cli_usage_error (&cli, "bad usage");
+  printf ("Usage: %s [OPTION]...\n"
+          "Integrate the full model under the drive and print the time series\n"
+          "  t theta_deg omega_deg A_fl A_ext\n"
+          "(omega in degrees per unit time; A_fl, A_ext the commanded activations,\n"
+          "operating point included, before the clip sigma).  The samples come\n"
+          "from the integrator's dense output; its steps are not shortened to them.\n\n"
+          "Run:\n"
+          "      --periods P      drive periods to print (10)\n"
+          "      --samples-per-period N   output samples per period (100)\n"
+          "      --theta0 DEG     initial angle (default: theta*, the operating point)\n"
+          "      --omega0 DEG     initial angular velocity, degrees per unit time (0)\n"
+          "      --steady         first reach the periodic steady state (as aj-sweep)\n"
+          "                       and print from there\n\n", cli.prog);
+  aj_cli_help_sim (stdout);
+  aj_cli_help_common (stdout);
+  exit (AJ_EXIT_OK);
+}
+
+int
+main (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
+    { "periods", required_argument, NULL, OPT_PERIODS },
+    { "samples-per-period", required_argument, NULL, OPT_SAMPLES },
+    { "theta0", required_argument, NULL, OPT_THETA0 },
+    { "omega0", required_argument, NULL, OPT_OMEGA0 },
+    { "steady", no_argument, NULL, OPT_STEADY },
+    { NULL, 0, NULL, 0 }
+  };
+  double periods = 10, theta0 = NAN, omega0 = 0;
+  long samples = 100;
+  int c, steady = 0;
+  aj_cli_init (&cli, "aj-sim");
+  cli.simulates = 1;
+  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
+    switch (c)
+      {
+      case OPT_PERIODS: periods = aj_cli_positive (&cli, "--periods", optarg); break;
+      case OPT_SAMPLES: samples = aj_cli_count (&cli, "--samples-per-period", optarg, 1, 1000000); break;
+      case OPT_THETA0: theta0 = aj_cli_double (&cli, "--theta0", optarg) / DEG; break;
+      case OPT_OMEGA0: omega0 = aj_cli_double (&cli, "--omega0", optarg) / DEG; break;
+      case OPT_STEADY: steady = 1; break;
+      default:
+        if (!aj_cli_common (&cli, c, optarg, argv, usage))
+          usage (AJ_EXIT_USAGE);
+      }
+  aj_cli_ready (&cli, argc, argv);
+  double total = periods * (double) samples;
+  if (total > 1e8)
+    aj_cli_usage_error (&cli, "--periods times --samples-per-period is %g rows, over 1e8", total);
+
+  aj_params *p = &cli.p;
+  double theta_star = NAN;
+  if (isnan (theta0) || steady)
+    {
+      int status = aj_equilibrium (p, &theta_star);
+      if (status)
+        aj_cli_die (&cli, status, "finding the operating point");
+      if (isnan (theta0))
+        theta0 = theta_star;
+    }
+  aj_sim *sim = aj_sim_alloc (p, &cli.sim);
+  if (sim == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  double y0[AJ_DIM] = { theta0, omega0 }, t0 = 0;
+  int status = aj_sim_reset (sim, 0, y0);
+  if (status)
+    aj_cli_die (&cli, status, "starting");
+  unsigned long to_steady = 0;
+  if (steady)
+    {
+      aj_steady_options so;
+      aj_steady_ws *ws;
+      aj_steady st;
+      aj_cli_steady_options (&cli, p, &so);
+      if ((ws = aj_steady_ws_alloc (so.samples)) == NULL)
+        aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+      if ((status = aj_steady_state (sim, ws, &so, &st)))
+        aj_cli_die (&cli, status, "reaching the steady state");
+      aj_steady_ws_free (ws);
+      /* Print from the start of the measured period. */
+      to_steady = st.periods;
+      t0 = st.t0;
+      if ((status = aj_sim_reset (sim, t0, st.y0)))
+        aj_cli_die (&cli, status, "restarting at the steady state");
+    }
+
+  size_t n = (size_t) llround (total) + 1;
+  double period = 1 / p->freq, *times = malloc (n * sizeof *times);
+  double *y = malloc (n * AJ_DIM * sizeof *y);
+  if (times == NULL || y == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  for (size_t i = 0; i < n; i++)
+    times[i] = t0 + period * (double) i / (double) samples;
+  times[n - 1] = t0 + period * periods;
+  if ((status = aj_sim_sample (sim, times[n - 1], times, n, y)))
+    aj_cli_die (&cli, status, "integrating");
+
+  aj_sim_stats stats;
+  aj_sim_stats_get (sim, &stats);
+  aj_cli_header (&cli);
+  aj_cli_comment (&cli, "theta0_deg", "%.17g", theta0 * DEG);
+  aj_cli_comment (&cli, "omega0_deg", "%.17g", omega0 * DEG);
+  if (steady)
+    aj_cli_comment (&cli, "periods_to_steady", "%lu", to_steady);
+  aj_cli_comment (&cli, "steps", "%lu", stats.steps);
+  aj_cli_comment (&cli, "rhs_evals", "%lu", stats.rhs_evals);
+  aj_cli_columns (&cli, "t theta_deg omega_deg A_fl A_ext");
+  for (size_t i = 0; i < n; i++)
+    {
+      double A[2];
+      aj_drive_activation (p, times[i], A);
+      aj_cli_field (&cli, times[i]);
+      aj_cli_field (&cli, y[AJ_DIM * i] * DEG);
+      aj_cli_field (&cli, y[AJ_DIM * i + 1] * DEG);
+      aj_cli_field (&cli, A[AJ_FL]);
+      aj_cli_field (&cli, A[AJ_EXT]);
+      aj_cli_end_row (&cli);
+    }
+  free (times);
+  free (y);
+  aj_sim_free (sim);
+  return aj_cli_finish (&cli);
+}

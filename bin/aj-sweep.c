@@ -1,0 +1,153 @@
+/* aj-sweep: the nonlinear steady-state response over a log frequency grid,
+   beside the linear prediction for the same drive. */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+#define PI 3.14159265358979323846
+#define DEG (180 / PI)
+
+enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS };
+
+static struct aj_cli cli;
+
+static void
+usage (int status)
+{
+  if (status != AJ_EXIT_OK)
+    aj_cli_usage_error (&cli, "bad usage");
+  printf ("Usage: %s [OPTION]...\n"
+          "For each frequency, integrate the full model from the operating point\n"
+          "(theta*, 0) to its periodic steady state, measure one period, and print\n"
+          "it beside the linear prediction for the same drive:\n"
+          "  freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd\n"
+          "  lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg\n"
+          "  lin_dc_deg amp2_deg lin_amp2_deg periods spins\n"
+          "Frequencies are in cycles per unit time; phases are relative to\n"
+          "sin(2 pi f t + phase), continuous along the sweep; amp1_err is\n"
+          "amp1/lin_amp1 - 1; dc_deg is the mean of theta - theta*; periods counts\n"
+          "those integrated to reach the steady state; spins is 1 for an orbit\n"
+          "through full turns.  A failed point is a row of nan, reported on stderr.\n\n"
+          "Sweep:\n"
+          "      --fmin F         lowest frequency (0.01)\n"
+          "      --fmax F         highest frequency (100)\n"
+          "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
+          cli.prog);
+  aj_cli_help_sim (stdout);
+  aj_cli_help_common (stdout);
+  exit (AJ_EXIT_OK);
+}
+
+#define NCOLS 19
+
+int
+main (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
+    { "fmin", required_argument, NULL, OPT_FMIN },
+    { "fmax", required_argument, NULL, OPT_FMAX },
+    { "points", required_argument, NULL, OPT_POINTS },
+    { NULL, 0, NULL, 0 }
+  };
+  double fmin = 0.01, fmax = 100;
+  long points = 41;
+  int c;
+  aj_cli_init (&cli, "aj-sweep");
+  cli.simulates = 1;
+  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
+    switch (c)
+      {
+      case OPT_FMIN: fmin = aj_cli_positive (&cli, "--fmin", optarg); break;
+      case OPT_FMAX: fmax = aj_cli_positive (&cli, "--fmax", optarg); break;
+      case OPT_POINTS: points = aj_cli_count (&cli, "--points", optarg, 1, 1000000); break;
+      default:
+        if (!aj_cli_common (&cli, c, optarg, argv, usage))
+          usage (AJ_EXIT_USAGE);
+      }
+  if (points > 1 && fmin > fmax)
+    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
+  aj_cli_ready (&cli, argc, argv);
+
+  aj_params p = cli.p;
+  aj_steady_options so;
+  aj_cli_steady_options (&cli, &p, &so);
+  aj_response *r = aj_response_alloc (4096);
+  aj_sim *sim = aj_sim_alloc (&p, &cli.sim);
+  aj_steady_ws *ws = aj_steady_ws_alloc (so.samples);
+  aj_harmonic lin_h[AJ_MAX_HARMONICS + 1];
+  if (r == NULL || sim == NULL || ws == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  int status = aj_response_setup (r, &p);
+  if (status)
+    aj_cli_die (&cli, status, "linearising");
+  double theta_star = aj_response_linear (r)->theta_star;
+
+  aj_cli_header (&cli);
+  aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
+  aj_cli_columns (&cli, "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
+                        "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg "
+                        "lin_dc_deg amp2_deg lin_amp2_deg periods spins");
+  double phase_prev = NAN, lin_phase_prev = NAN;
+  int failed = 0;
+  for (long i = 0; i < points; i++)
+    {
+      double f = points == 1 ? fmin : fmin * pow (fmax / fmin, (double) i / (double) (points - 1));
+      double row[NCOLS];
+      aj_response_point lp;
+      aj_steady st;
+      double y0[AJ_DIM] = { theta_star, 0 };
+      aj_cli_progress (&cli, (size_t) i, (size_t) points);
+      p.freq = f;
+      so.freq = f;
+      status = aj_response_eval (r, f, so.nharm, lin_h, &lp);
+      if (!status)
+        status = aj_sim_set_params (sim, &p);
+      if (!status)
+        status = aj_sim_reset (sim, 0, y0);
+      if (!status)
+        status = aj_steady_state (sim, ws, &so, &st);
+      if (status)
+        {
+          fprintf (stderr, "%s: f = %g: %s\n", cli.prog, f, aj_strerror (status));
+          failed = 1;
+          for (int k = 0; k < NCOLS; k++)
+            row[k] = NAN;
+          row[0] = f;
+        }
+      else
+        {
+          double ph = st.h[1].phase, lph = lp.phase;
+          if (!isnan (phase_prev))
+            ph = aj_unwrap (ph, phase_prev);
+          if (!isnan (lin_phase_prev))
+            lph = aj_unwrap (lph, lin_phase_prev);
+          phase_prev = ph, lin_phase_prev = lph;
+          double lin_amp1 = lin_h[1].amp;
+          double v[NCOLS] = {
+            f, st.p2p * DEG, st.bias * DEG, st.ext * DEG, st.fl * DEG,
+            st.h[1].amp * DEG, ph * DEG, st.thd, lp.p2p * DEG, lin_amp1 * DEG, lph * DEG,
+            lp.regime, lin_amp1 > 0 ? st.h[1].amp / lin_amp1 - 1 : NAN,
+            (st.mean - theta_star) * DEG, lp.mean * DEG,
+            so.nharm >= 2 ? st.h[2].amp * DEG : NAN, so.nharm >= 2 ? lin_h[2].amp * DEG : NAN,
+            (double) st.periods, st.spins
+          };
+          for (int k = 0; k < NCOLS; k++)
+            row[k] = v[k];
+        }
+      for (int k = 0; k < NCOLS; k++)
+        aj_cli_field (&cli, row[k]);
+      aj_cli_end_row (&cli);
+      fflush (cli.out);
+      if (failed && cli.strict)
+        aj_cli_die (&cli, status, "a point failed (--strict)");
+    }
+  aj_cli_progress (&cli, (size_t) points, (size_t) points);
+  aj_steady_ws_free (ws);
+  aj_sim_free (sim);
+  aj_response_free (r);
+  return aj_cli_finish (&cli);
+}

@@ -1,0 +1,380 @@
+/* simulate.c: the aj_sim workspace around a GSL odeiv2 driver: free steps
+   (never shrunk to an output grid), dense output by quintic Hermite
+   interpolation, exact evaluation inside a step, caps on steps and time. */
+#include <config.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include "internal.h"
+#include "sim.h"
+
+const char *const aj_stepper_names[] = { "rk8pd", "rkf45", "rkck", "rk4", "rk2",
+  "rk4imp", "rk2imp", "rk1imp", "bsimp", "msadams", "msbdf", NULL };
+
+static const gsl_odeiv2_step_type *
+stepper_type (aj_stepper st)
+{
+  switch (st)
+    {
+    case AJ_STEPPER_RK8PD: return gsl_odeiv2_step_rk8pd;
+    case AJ_STEPPER_RKF45: return gsl_odeiv2_step_rkf45;
+    case AJ_STEPPER_RKCK: return gsl_odeiv2_step_rkck;
+    case AJ_STEPPER_RK4: return gsl_odeiv2_step_rk4;
+    case AJ_STEPPER_RK2: return gsl_odeiv2_step_rk2;
+    case AJ_STEPPER_RK4IMP: return gsl_odeiv2_step_rk4imp;
+    case AJ_STEPPER_RK2IMP: return gsl_odeiv2_step_rk2imp;
+    case AJ_STEPPER_RK1IMP: return gsl_odeiv2_step_rk1imp;
+    case AJ_STEPPER_BSIMP: return gsl_odeiv2_step_bsimp;
+    case AJ_STEPPER_MSADAMS: return gsl_odeiv2_step_msadams;
+    case AJ_STEPPER_MSBDF: return gsl_odeiv2_step_msbdf;
+    default: return NULL;
+    }
+}
+
+int
+aj_stepper_is_implicit (aj_stepper st)
+{
+  return st == AJ_STEPPER_RK4IMP || st == AJ_STEPPER_RK2IMP || st == AJ_STEPPER_RK1IMP
+         || st == AJ_STEPPER_BSIMP || st == AJ_STEPPER_MSBDF;
+}
+
+void
+aj_sim_options_default (aj_sim_options *o)
+{
+  *o = (aj_sim_options) { .stepper = AJ_STEPPER_RK8PD, .rtol = 1e-10, .atol = 1e-12,
+                          .h0 = 0, .hmax = 0, .max_steps = 5000000, .max_time = 1e7 };
+}
+
+int
+aj_sim_options_check (const aj_sim_options *o, const char **bad_field)
+{
+  const char *bad = NULL;
+  if (stepper_type (o->stepper) == NULL)
+    bad = "stepper";
+  else if (!(isfinite (o->rtol) && o->rtol >= 0 && o->rtol < 1))
+    bad = "rtol";
+  else if (!(isfinite (o->atol) && o->atol >= 0) || (o->atol == 0 && o->rtol == 0))
+    bad = "atol";
+  else if (!(isfinite (o->h0) && o->h0 >= 0))
+    bad = "h0";
+  else if (!(isfinite (o->hmax) && o->hmax >= 0))
+    bad = "hmax";
+  else if (o->max_steps == 0)
+    bad = "max_steps";
+  else if (!(o->max_time > 0))
+    bad = "max_time";
+  if (bad_field)
+    *bad_field = bad;
+  if (bad)
+    AJ_FAIL (GSL_EDOM);
+  return AJ_OK;
+}
+
+struct aj_sim
+{
+  aj_params p;                  /* the model's parameters, when is_model */
+  int is_model;
+  double offset;                /* the model is integrated in theta - offset
+                                   (theta_rest), so that the tolerances act on
+                                   the motion rather than on the rest angle */
+  gsl_odeiv2_system user;       /* what is integrated */
+  gsl_odeiv2_system sys;        /* the same, counting evaluations */
+  gsl_odeiv2_driver *driver;    /* owns the stepper, control and evolve */
+  gsl_odeiv2_step *aux;         /* a one-step stepper for exact values */
+  aj_sim_options o;
+  double hmax;
+  double t, t_reset, h;
+  double y[AJ_DIM], dy[AJ_DIM], ddy[AJ_DIM];   /* y[0] is theta - offset */
+  aj_sim_stats stats;
+};
+
+static int
+counted_rhs (double t, const double x[], double f[], void *data)
+{
+  aj_sim *s = data;
+  double y[AJ_DIM] = { x[0] + s->offset, x[1] };
+  s->stats.rhs_evals++;
+  return s->user.function (t, y, f, s->user.params);
+}
+
+static int
+counted_jac (double t, const double x[], double *dfdy, double dfdt[], void *data)
+{
+  aj_sim *s = data;
+  double y[AJ_DIM] = { x[0] + s->offset, x[1] };
+  s->stats.jac_evals++;
+  return s->user.jacobian (t, y, dfdy, dfdt, s->user.params);
+}
+
+/* y' and y'' = (df/dy) y' + df/dt at (t, y), for the Hermite interpolant. */
+static int
+derivatives (aj_sim *s, double t, const double y[], double dy[], double ddy[])
+{
+  double jac[AJ_DIM * AJ_DIM], dfdt[AJ_DIM];
+  int status = counted_rhs (t, y, dy, s);
+  if (status == GSL_SUCCESS)
+    status = counted_jac (t, y, jac, dfdt, s);
+  if (status != GSL_SUCCESS)
+    return status;
+  for (int i = 0; i < AJ_DIM; i++)
+    {
+      ddy[i] = dfdt[i];
+      for (int j = 0; j < AJ_DIM; j++)
+        ddy[i] += jac[i * AJ_DIM + j] * dy[j];
+    }
+  return GSL_SUCCESS;
+}
+
+/* The largest step: the user's, else a 32nd of the drive period. */
+static double
+step_cap (const aj_sim *s)
+{
+  if (s->o.hmax > 0)
+    return s->o.hmax;
+  return s->is_model ? 1 / (32 * s->p.freq) : INFINITY;
+}
+
+static aj_sim *
+alloc_common (const gsl_odeiv2_system *user, const aj_sim_options *o)
+{
+  if (aj_sim_options_check (o, NULL) != AJ_OK || user->dimension != AJ_DIM
+      || user->jacobian == NULL)
+    return NULL;
+  aj_sim *s = calloc (1, sizeof *s);
+  if (s == NULL)
+    return NULL;
+  s->o = *o;
+  s->user = *user;
+  s->sys = (gsl_odeiv2_system) { counted_rhs, counted_jac, AJ_DIM, s };
+  return s;
+}
+
+static aj_sim *
+finish_alloc (aj_sim *s)
+{
+  const gsl_odeiv2_step_type *type = stepper_type (s->o.stepper);
+  s->hmax = step_cap (s);
+  double h0 = s->o.h0 > 0 ? s->o.h0 : isfinite (s->hmax) ? s->hmax / 100 : 1e-3;
+  s->driver = gsl_odeiv2_driver_alloc_y_new (&s->sys, type, h0, s->o.atol, s->o.rtol);
+  /* The multistep methods carry history, so exact values inside a step come
+     from a one-step method: the A-stable rk4imp for BDF, else the same type. */
+  const gsl_odeiv2_step_type *aux = s->o.stepper == AJ_STEPPER_MSBDF ? gsl_odeiv2_step_rk4imp
+                                    : s->o.stepper == AJ_STEPPER_MSADAMS ? gsl_odeiv2_step_rk8pd
+                                    : type;
+  s->aux = gsl_odeiv2_step_alloc (aux, AJ_DIM);
+  if (s->driver == NULL || s->aux == NULL
+      || gsl_odeiv2_step_set_driver (s->aux, s->driver) != GSL_SUCCESS)
+    {
+      aj_sim_free (s);
+      return NULL;
+    }
+  double y0[AJ_DIM] = { 0, 0 };
+  if (aj_sim_reset (s, 0, y0) != AJ_OK)
+    {
+      aj_sim_free (s);
+      return NULL;
+    }
+  return s;
+}
+
+aj_sim *
+aj_sim_alloc (const aj_params *p, const aj_sim_options *o)
+{
+  if (aj_params_check (p, NULL) != AJ_OK)
+    return NULL;
+  gsl_odeiv2_system model = { aj_model_rhs, aj_model_jacobian, AJ_DIM, NULL };
+  aj_sim *s = alloc_common (&model, o);
+  if (s == NULL)
+    return NULL;
+  s->p = *p;
+  s->is_model = 1;
+  s->offset = p->theta_rest;
+  s->user.params = &s->p;
+  return finish_alloc (s);
+}
+
+aj_sim *
+aj_sim_alloc_system (const gsl_odeiv2_system *sys, const aj_sim_options *o)
+{
+  aj_sim *s = alloc_common (sys, o);
+  return s ? finish_alloc (s) : NULL;
+}
+
+void
+aj_sim_free (aj_sim *s)
+{
+  if (s == NULL)
+    return;
+  if (s->driver)
+    gsl_odeiv2_driver_free (s->driver);
+  if (s->aux)
+    gsl_odeiv2_step_free (s->aux);
+  free (s);
+}
+
+int
+aj_sim_set_params (aj_sim *s, const aj_params *p)
+{
+  if (!s->is_model)
+    AJ_FAIL (GSL_EINVAL);
+  int status = aj_params_check (p, NULL);
+  if (status)
+    AJ_FAIL (status);
+  s->p = *p;
+  s->offset = p->theta_rest;
+  s->hmax = step_cap (s);
+  return AJ_OK;
+}
+
+int
+aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM])
+{
+  if (!(isfinite (t0) && isfinite (y0[0]) && isfinite (y0[1])))
+    AJ_FAIL (GSL_EDOM);
+  int status = gsl_odeiv2_driver_reset (s->driver);
+  if (status)
+    AJ_FAIL (status);
+  gsl_odeiv2_step_reset (s->aux);
+  memset (&s->stats, 0, sizeof s->stats);
+  s->t = s->t_reset = t0;
+  s->y[0] = y0[0] - s->offset, s->y[1] = y0[1];
+  s->h = s->o.h0 > 0 ? s->o.h0 : isfinite (s->hmax) ? s->hmax / 100 : 1e-3;
+  if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy)) != GSL_SUCCESS)
+    AJ_FAIL (status);
+  return AJ_OK;
+}
+
+double
+aj_sim_time (const aj_sim *s)
+{
+  return s->t;
+}
+
+void
+aj_sim_state (const aj_sim *s, double y[AJ_DIM])
+{
+  y[0] = s->y[0] + s->offset, y[1] = s->y[1];
+}
+
+void
+aj_sim_stats_get (const aj_sim *s, aj_sim_stats *st)
+{
+  *st = s->stats;
+}
+
+void
+aj_sim_segment_eval (const aj_sim_segment *seg, double t, double y[AJ_DIM])
+{
+  double h = seg->t1 - seg->t0;
+  if (h == 0)
+    {
+      y[0] = seg->y0[0], y[1] = seg->y0[1];
+      return;
+    }
+  double x = (t - seg->t0) / h, x2 = x * x, x3 = x2 * x, x4 = x3 * x, x5 = x4 * x;
+  /* Quintic Hermite basis on [0, 1]: values, slopes and curvatures at both ends. */
+  double h00 = 1 - 10 * x3 + 15 * x4 - 6 * x5, h01 = 10 * x3 - 15 * x4 + 6 * x5;
+  double h10 = x - 6 * x3 + 8 * x4 - 3 * x5, h11 = -4 * x3 + 7 * x4 - 3 * x5;
+  double h20 = 0.5 * (x2 - 3 * x3 + 3 * x4 - x5), h21 = 0.5 * (x3 - 2 * x4 + x5);
+  for (int i = 0; i < AJ_DIM; i++)
+    y[i] = h00 * seg->y0[i] + h01 * seg->y1[i] + h * (h10 * seg->dy0[i] + h11 * seg->dy1[i])
+           + h * h * (h20 * seg->ddy0[i] + h21 * seg->ddy1[i]);
+}
+
+int
+aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM])
+{
+  double yerr[AJ_DIM], dydt_in[AJ_DIM] = { seg->dy0[0], seg->dy0[1] };
+  double h = t - seg->t0;
+  y[0] = seg->y0[0] - s->offset, y[1] = seg->y0[1];
+  if (h != 0)
+    {
+      gsl_odeiv2_step_reset (s->aux);
+      int status = gsl_odeiv2_step_apply (s->aux, seg->t0, h, y, yerr, dydt_in, NULL, &s->sys);
+      if (status)
+        AJ_FAIL (status);
+    }
+  y[0] += s->offset;
+  return AJ_OK;
+}
+
+int
+aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data)
+{
+  gsl_odeiv2_driver *d = s->driver;
+  if (!(isfinite (t_end) && t_end >= s->t))
+    AJ_FAIL (GSL_EDOM);
+  if (t_end - s->t_reset > s->o.max_time)
+    AJ_FAIL (AJ_ETIMECAP);
+  while (s->t < t_end)
+    {
+      if (s->stats.steps >= s->o.max_steps)
+        AJ_FAIL (GSL_EMAXITER);
+      aj_sim_segment seg;
+      seg.t0 = s->t;
+      aj_sim_state (s, seg.y0);
+      memcpy (seg.dy0, s->dy, sizeof seg.dy0);
+      memcpy (seg.ddy0, s->ddy, sizeof seg.ddy0);
+      if (s->h > s->hmax)
+        s->h = s->hmax;
+      int status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->sys, &s->t, t_end,
+                                            &s->h, s->y);
+      if (status != GSL_SUCCESS)
+        AJ_FAIL (status);
+      if (!(isfinite (s->y[0]) && isfinite (s->y[1])))
+        AJ_FAIL (GSL_EBADFUNC);
+      s->stats.steps++;
+      if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy)) != GSL_SUCCESS)
+        AJ_FAIL (status);
+      seg.t1 = s->t;
+      aj_sim_state (s, seg.y1);
+      memcpy (seg.dy1, s->dy, sizeof seg.dy1);
+      memcpy (seg.ddy1, s->ddy, sizeof seg.ddy1);
+      if (obs != NULL && (status = obs (s, &seg, data)) != 0)
+        return status;
+    }
+  return AJ_OK;
+}
+
+typedef struct
+{
+  const double *times;
+  size_t n, next;
+  double *y;
+} sampler;
+
+static int
+sample_step (aj_sim *s, const aj_sim_segment *seg, void *data)
+{
+  (void) s;
+  sampler *sm = data;
+  while (sm->next < sm->n && sm->times[sm->next] <= seg->t1)
+    {
+      aj_sim_segment_eval (seg, sm->times[sm->next], sm->y + AJ_DIM * sm->next);
+      sm->next++;
+    }
+  return 0;
+}
+
+int
+aj_sim_sample (aj_sim *s, double t_end, const double times[], size_t n, double y[])
+{
+  sampler sm = { times, n, 0, y };
+  for (size_t i = 0; i < n; i++)
+    if (!(times[i] >= s->t && times[i] <= t_end) || (i > 0 && times[i] < times[i - 1]))
+      AJ_FAIL (GSL_EDOM);
+  while (sm.next < n && times[sm.next] == s->t)
+    {
+      aj_sim_state (s, y + AJ_DIM * sm.next);
+      sm.next++;
+    }
+  return aj_sim_run (s, t_end, sample_step, &sm);
+}
+
+const aj_params *
+aj__sim_params (const aj_sim *s)
+{
+  return s->is_model ? &s->p : NULL;
+}

@@ -1,0 +1,151 @@
+/* t-steady: the nonlinear steady state of the model against the linear
+   path.  As a -> 0 the fundamental converges to the linear prediction
+   (MODEL.md section 5): 1% in amplitude and 0.5 degrees in phase at
+   a = 0.01, and the asymmetric drive's DC and 2nd harmonic to 2%; the error
+   shrinks at least in proportion to a.  Also: the worked example, every
+   stepper, and the period cap. */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <gsl/gsl_errno.h>
+#include "asymjoint.h"
+#include "tap.h"
+
+#define DEG (180 / M_PI)
+
+typedef struct
+{
+  double amp1, phase1, dc, amp2;   /* relative errors; phase in degrees */
+} errors;
+
+static aj_response *resp;
+static aj_steady_ws *ws;
+
+static int
+compare (const aj_params *p, const aj_sim_options *so, errors *e)
+{
+  aj_harmonic lin[9];
+  aj_response_point lp;
+  aj_steady st;
+  aj_steady_options o;
+  if (aj_response_setup (resp, p) || aj_response_eval (resp, p->freq, 8, lin, &lp))
+    return -1;
+  aj_sim *s = aj_sim_alloc (p, so);
+  double y0[2] = { aj_response_linear (resp)->theta_star, 0 };
+  aj_steady_options_default (&o, p);
+  aj_sim_reset (s, 0, y0);
+  int status = aj_steady_state (s, ws, &o, &st);
+  aj_sim_free (s);
+  if (status)
+    return status;
+  e->amp1 = fabs (st.h[1].amp / lin[1].amp - 1);
+  e->phase1 = fabs (remainder (st.h[1].phase - lin[1].phase, 2 * M_PI)) * DEG;
+  e->dc = fabs ((st.mean - y0[0]) / lin[0].cos_coef - 1);
+  e->amp2 = fabs (st.h[2].amp / lin[2].amp - 1);
+  return 0;
+}
+
+int
+main (void)
+{
+  static const double freqs[] = { 0.1, 0.3, 1, 3, 10, 30, 100 };
+  enum { NF = sizeof freqs / sizeof freqs[0] };
+  aj_sim_options so;
+  aj_params p;
+  plan (25);
+  resp = aj_response_alloc (4096);
+  ws = aj_steady_ws_alloc (256);
+  aj_sim_options_default (&so);
+
+  for (int set = 0; set < 4; set++)
+    {
+      const char *names[] = { "default", "eta_a 10, eta_p 100", "J 1", "mu_m 10, eta_eff 1000" };
+      double worst_amp = 0, worst_phase = 0, worst_dc = 0, worst_amp2 = 0, worst_half = 0;
+      int failures = 0;
+      for (int i = 0; i < NF; i++)
+        {
+          aj_params_default (&p);
+          if (set == 1)
+            p.eta_fl = p.eta_ext = 10, p.eta_p = 100;
+          if (set == 2)
+            p.inertia = 1;
+          if (set == 3)
+            {
+              p.mu_m = 10;
+              aj_params_set_eta_eff (&p, 1000);
+            }
+          p.freq = freqs[i];
+          p.amplitude = 0.01;
+          errors e, eh;
+          failures += compare (&p, &so, &e) != 0;
+          p.amplitude = 0.005;
+          failures += compare (&p, &so, &eh) != 0;
+          worst_amp = fmax (worst_amp, e.amp1);
+          worst_phase = fmax (worst_phase, e.phase1);
+          worst_dc = fmax (worst_dc, e.dc);
+          worst_amp2 = fmax (worst_amp2, e.amp2);
+          /* halving a at least halves the error, above the integrator's floor */
+          if (e.amp1 > 1e-9)
+            worst_half = fmax (worst_half, eh.amp1 / e.amp1);
+        }
+      ok (failures == 0, "%s: every steady state found", names[set]);
+      ok (worst_amp < 0.01, "%s: amp1 within 1%% of linear, f 0.1..100 (worst %.3g)", names[set], worst_amp);
+      ok (worst_phase < 0.5, "%s: phase1 within 0.5 deg (worst %.3g deg)", names[set], worst_phase);
+      ok (worst_half <= 0.6, "%s: error shrinks with a (a/2 gives %.3g of it)", names[set], worst_half);
+      if (set == 3)
+        {
+          ok (worst_dc < 0.02, "%s: DC within 2%% of the multi-harmonic prediction (worst %.3g)",
+              names[set], worst_dc);
+          ok (worst_amp2 < 0.02, "%s: 2nd harmonic within 2%% (worst %.3g)", names[set], worst_amp2);
+        }
+    }
+
+  /* MODEL.md section 9: the nonlinear response at the defaults. */
+  aj_params_default (&p);
+  aj_steady_options o;
+  aj_steady st;
+  aj_steady_options_default (&o, &p);
+  aj_sim *s = aj_sim_alloc (&p, &so);
+  double y0[2] = { p.theta_rest, 0 };
+  aj_sim_reset (s, 0, y0);
+  aj_steady_state (s, ws, &o, &st);
+  is_double (st.p2p * DEG, 28.9853, 5e-5, "worked example: p2p 28.9853 deg");
+  is_double (st.h[1].amp * DEG, 14.4527, 5e-5, "worked example: amp1 14.4527 deg");
+  is_double (st.h[1].phase * DEG, -0.5435, 5e-5, "worked example: phase1 -0.5435 deg");
+  is_double (st.thd, 0.00274, 5e-6, "worked example: THD 0.00274");
+  aj_sim_free (s);
+
+  /* Every stepper, at tight tolerance, gives the same p2p. */
+  const aj_stepper steppers[] = { AJ_STEPPER_RKF45, AJ_STEPPER_RKCK, AJ_STEPPER_RK4IMP, AJ_STEPPER_MSBDF };
+  double ref = st.p2p * DEG, worst = 0;
+  for (int i = 0; i < 4; i++)
+    {
+      aj_sim_options si = so;
+      si.stepper = steppers[i], si.rtol = 1e-12, si.atol = 1e-14;
+      s = aj_sim_alloc (&p, &si);
+      aj_sim_reset (s, 0, y0);
+      int status = aj_steady_state (s, ws, &o, &st);
+      aj_sim_free (s);
+      double d = status ? INFINITY : fabs (st.p2p * DEG - ref);
+      worst = fmax (worst, d);
+      if (d > 1e-6)
+        diag ("%s: p2p %.12g vs %.12g", aj_stepper_names[steppers[i]], st.p2p * DEG, ref);
+    }
+  ok (worst < 1e-6, "rkf45, rkck, rk4imp, msbdf agree with rk8pd on p2p to 1e-6 deg (worst %g)", worst);
+
+  /* A run capped below the transient reports non-convergence. */
+  p.freq = 100;
+  o.freq = 100;
+  o.max_periods = 5;
+  s = aj_sim_alloc (&p, &so);
+  aj_sim_reset (s, 0, y0);
+  ok (aj_steady_state (s, ws, &o, &st) == AJ_ENOCONVERGE, "capped at 5 periods at f = 100: AJ_ENOCONVERGE");
+  o.max_periods = 20000;
+  aj_sim_reset (s, 0, y0);
+  int status = aj_steady_state (s, ws, &o, &st);
+  ok (status == AJ_OK && st.periods > 5, "uncapped it converges (after %lu periods)", st.periods);
+  aj_sim_free (s);
+  aj_response_free (resp);
+  aj_steady_ws_free (ws);
+  return exit_status ();
+}
