@@ -27,7 +27,8 @@ bin_aj_bode_SOURCES = bin/aj-bode.c
 bin_aj_sweep_SOURCES = bin/aj-sweep.c
 bin_aj_sim_SOURCES = bin/aj-sim.c
 
-dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/libasymjoint.3 man/asymjoint.7
+dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/aj-sim.1 man/aj-sweep.1 \
+	man/libasymjoint.3 man/asymjoint.7
 
 # ------------------------------------------------------------------ tests
 check_LIBRARIES = tests/libtap.a
@@ -47,6 +48,7 @@ tests_t_steady_LDADD = $(TEST_LDADD)
 examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
+	tests/cli-sim.sh tests/cli-sweep.sh \
 	tests/examples.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
@@ -58,7 +60,8 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 	export top_srcdir top_builddir GNUPLOT GROFF;
 
 # ----------------------------------------------------------------- examples
-dist_noinst_DATA = examples/bode.gp
+dist_noinst_DATA = examples/bode.gp examples/sweep.gp
+dist_noinst_SCRIPTS = examples/sweep.sh
 EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md
 
 # The installed library, headers and pkg-config file, used as a user would.

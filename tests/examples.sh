@@ -18,9 +18,18 @@ if [ -n "${GNUPLOT:-}" ] && command -v "$GNUPLOT" > /dev/null; then
   sig=$(head -c 4 "$TMP/bode.png" | od -An -c | tr -d ' ')
   [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/bode.png")" -gt 10000 ]
   ok $? "bode.png is a non-trivial PNG"
+  AJ_BIN="$BIN" sh "$top_srcdir/examples/sweep.sh" "$TMP/sweep" 2> "$TMP/sw.err"
+  ok $(( $? || $(wc -c < "$TMP/sw.err") )) "examples/sweep.sh runs without complaint"
+  ok $(( $(ls "$TMP"/sweep/sweep-*.dat | wc -l) != 4 )) "four sweeps written"
+  sig=$(head -c 4 "$TMP/sweep/sweep.png" | od -An -c | tr -d ' ')
+  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/sweep/sweep.png")" -gt 20000 ]
+  ok $? "sweep.png is a non-trivial PNG"
 else
   skip "aj-bode for the plot" "gnuplot not found"
   skip "bode.gp runs" "gnuplot not found"
   skip "bode.png" "gnuplot not found"
+  skip "examples/sweep.sh" "gnuplot not found"
+  skip "four sweeps" "gnuplot not found"
+  skip "sweep.png" "gnuplot not found"
 fi
 done_testing
