@@ -11,21 +11,24 @@ lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
 	lib/status.c lib/params.c lib/drive.c lib/model.c lib/equilibrium.c \
 	lib/linear.c lib/spectrum.c lib/response.c \
-	lib/sim.h lib/simulate.c lib/steady.c
+	lib/sim.h lib/simulate.c lib/steady.c lib/relax.c lib/map.c
+lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
-lib_libasymjoint_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
+lib_libasymjoint_la_LDFLAGS = -version-info 0:0:0 -no-undefined $(OPENMP_CFLAGS) \
 	-export-symbols-regex '^aj_[a-z]'
 pkgconfig_DATA = asymjoint.pc
 
 # ------------------------------------------------------------------ tools
 noinst_LIBRARIES = bin/libcli.a
 bin_libcli_a_SOURCES = bin/cli.c bin/cli.h
-bin_PROGRAMS = bin/aj-linear bin/aj-bode bin/aj-sweep bin/aj-sim
+bin_PROGRAMS = bin/aj-linear bin/aj-bode bin/aj-sweep bin/aj-sim bin/aj-relax bin/aj-map
 LDADD = bin/libcli.a lib/libasymjoint.la $(GSL_LIBS) -lm
 bin_aj_linear_SOURCES = bin/aj-linear.c
 bin_aj_bode_SOURCES = bin/aj-bode.c
 bin_aj_sweep_SOURCES = bin/aj-sweep.c
 bin_aj_sim_SOURCES = bin/aj-sim.c
+bin_aj_relax_SOURCES = bin/aj-relax.c
+bin_aj_map_SOURCES = bin/aj-map.c
 
 dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/aj-sim.1 man/aj-sweep.1 \
 	man/libasymjoint.3 man/asymjoint.7

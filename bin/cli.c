@@ -163,6 +163,8 @@ set_param (struct aj_cli *cli, int index, const char *arg)
     bad_value (cli, opt, arg, aj_params_expect (field));
   if (strncmp (field, "eta_", 4) == 0 && strcmp (field, "eta_p") != 0)
     cli->eta_option = opt;
+  if (strcmp (field, "mu_j") == 0)
+    cli->mu_j_given = 1;
 }
 
 int

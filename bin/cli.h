@@ -79,6 +79,7 @@ struct aj_cli
   int csv, quiet, strict;
   double eta_eff;            /* NaN unless --eta-eff was given */
   const char *eta_option;    /* the last --eta-a/--eta-fl/--eta-ext given */
+  int mu_j_given;            /* --mu-j was on the command line */
   int csv_first;             /* no field written on the current CSV row yet */
   int simulates;             /* the tool takes AJ_CLI_SIM_LONGOPTS */
   aj_sim_options sim;        /* integrator settings */

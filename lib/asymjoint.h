@@ -35,6 +35,7 @@ enum
   AJ_ENOCONVERGE, /* no periodic steady state within the period cap */
   AJ_ETIMECAP,    /* the simulated-time cap was reached */
   AJ_ESPIN,       /* no steady state: the joint spins through full turns */
+  AJ_ENORELAX,    /* the joint never relaxed within the time cap */
   AJ_ELAST
 };
 
@@ -427,6 +428,119 @@ void aj_steady_ws_free (aj_steady_ws *w);
    is measured and flagged. */
 int aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o,
                      aj_steady *out);
+
+/* ------------------------------------------------------------ relaxation */
+
+/* Passive release (MODEL.md section 5, paper Fig. 2). */
+typedef enum { AJ_RELAX_FIRST, AJ_RELAX_SETTLE } aj_relax_criterion;
+extern const char *const aj_relax_criterion_names[];   /* "first", "settle" */
+typedef enum { AJ_DAMPING_OVER, AJ_DAMPING_CRITICAL, AJ_DAMPING_UNDER } aj_damping;
+extern const char *const aj_damping_names[];           /* "over", "critical", "under" */
+
+typedef struct
+{
+  double theta_dev;             /* initial deviation from theta*, rad (30 deg) */
+  aj_relax_criterion criterion; /* first (default) or settle */
+  double max_time;              /* give up after this time (1e5) */
+} aj_relax_options;
+
+void aj_relax_options_default (aj_relax_options *o);
+
+typedef struct
+{
+  double tau_relax;     /* the model's relaxation time */
+  double tau_lin;       /* the linear model's, in closed form */
+  aj_damping damping;   /* of the linear model's eigenvalues */
+  double theta_star;    /* the equilibrium released toward, rad */
+  double k, c;          /* the linearisation there */
+} aj_relax_result;
+
+/* Release P's joint (drive off: no activation beyond the operating point)
+   from theta* + theta_dev at rest, and find tau_relax: the first time
+   (criterion first) or the last time (settle) |theta - theta*| crosses
+   |theta_dev| / e, located by event detection and refined to the
+   integrator's accuracy.  theta* is theta_rest with the default gravity.
+   S must be a simulation of the model (its parameters are replaced).
+   AJ_ENORELAX when max_time passes first. */
+int aj_relax_run (aj_sim *s, const aj_params *p, const aj_relax_options *o,
+                  aj_relax_result *out);
+
+/* tau for J x'' + c x' + k x = 0, x(0) = x0, x'(0) = 0: the first or last
+   time |x| = |x0| / e, from the closed-form solution (overdamped, critical
+   or underdamped); J, c, k > 0. */
+int aj_relax_linear (double J, double c, double k, aj_relax_criterion criterion,
+                     double *tau, aj_damping *damping);
+
+/* ------------------------------------------------------- parameter grids */
+
+typedef enum
+{
+  AJ_METRIC_P2P, AJ_METRIC_BIAS, AJ_METRIC_AMP1, AJ_METRIC_PHASE1, AJ_METRIC_THD,
+  AJ_METRIC_EXT, AJ_METRIC_FL, AJ_METRIC_NL_RATIO, AJ_METRIC_RELAX,
+  AJ_METRIC_LIN_P2P, AJ_METRIC_RHO, AJ_METRIC_REGIME, AJ_NMETRICS
+} aj_metric;
+/* "p2p", "bias", "amp1", "phase1", "thd", "ext", "fl", "nl_ratio", "relax",
+   "lin_p2p", "rho", "regime", NULL; and the output column names with units
+   ("p2p_deg", ..., "rho_db", "regime").  Angle metrics are in radians in
+   the library and degrees in the columns: aj_metric_is_angle. */
+extern const char *const aj_metric_names[];
+extern const char *const aj_metric_columns[];
+int aj_metric_is_angle (aj_metric m);
+
+/* Parameters an axis can sweep, NULL-terminated: eta_a eta_fl eta_ext
+   eta_eff eta_p mu_j mu_m gamma inertia lmin freq amplitude. */
+extern const char *const aj_axis_names[];
+
+typedef struct
+{
+  int param;            /* index in aj_axis_names */
+  double min, max;
+  size_t n;             /* points, >= 1 */
+  int log;              /* 1: log-spaced (min > 0), 0: linear */
+} aj_axis;
+
+/* Parse "NAME:MIN:MAX:N[:log|lin]" (log by default).  AJ_ESYNTAX for a
+   malformed spec, GSL_EDOM for values out of range (MIN > MAX, a log axis
+   with MIN <= 0, an end outside the parameter's range); *WHY (if not NULL)
+   says which, in words. */
+int aj_axis_parse (const char *spec, aj_axis *axis, const char **why);
+/* The i-th value; the ends are MIN and MAX exactly. */
+double aj_axis_value (const aj_axis *axis, size_t i);
+
+typedef struct
+{
+  aj_axis x, y;
+  aj_metric metrics[AJ_NMETRICS];
+  size_t nmetrics;
+  double eta_eff;                /* NaN, or re-applied at every point */
+  int relax_passive;             /* relax with mu_j = 0 (as aj-relax does) */
+  aj_relax_options relax;
+  aj_sim_options sim;
+  aj_steady_options steady;      /* freq, phase and reference are taken
+                                    from each point's parameters */
+  int threads;                   /* 0: as many as OpenMP offers */
+} aj_map_spec;
+
+/* Defaults for every field but the axes and metrics. */
+void aj_map_spec_default (aj_map_spec *m);
+
+/* The parameters at grid point (ix, iy): BASE with the axes applied, then
+   eta_eff re-applied when set (or when an axis is eta_eff). */
+int aj_map_params (const aj_map_spec *m, const aj_params *base, size_t ix,
+                   size_t iy, aj_params *p);
+
+/* Called once per row of the grid (fixed y, x varying), in grid order, from
+   one thread: X[ix], Y, VALUES[ix * nmetrics + k] and STATUS[ix] (AJ_OK, or
+   why that point failed: its values are NaN).  A non-zero return stops the
+   map and is returned. */
+typedef int (*aj_map_row_fn) (size_t iy, const double x[], double y,
+                              const double values[], const int status[], void *data);
+
+/* Evaluate every point, in parallel with OpenMP threads taking points one
+   at a time (their costs differ by orders of magnitude), each thread with
+   its own workspaces; rows are handed to FN in order as soon as they are
+   complete, and at most a few rows are held in memory. */
+int aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void *data);
 
 #ifdef __cplusplus
 }

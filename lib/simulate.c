@@ -378,3 +378,9 @@ aj__sim_params (const aj_sim *s)
 {
   return s->is_model ? &s->p : NULL;
 }
+
+void
+aj__sim_set_hmax (aj_sim *s, double hmax)
+{
+  s->hmax = hmax > 0 ? hmax : step_cap (s);
+}

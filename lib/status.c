@@ -19,6 +19,8 @@ aj_strerror (int status)
       return "no periodic steady state within the period cap";
     case AJ_ESPIN:
       return "no periodic steady state: the joint spins through full turns";
+    case AJ_ENORELAX:
+      return "never relaxed within the time cap";
     case AJ_ETIMECAP:
       return "simulated-time cap reached";
     default:

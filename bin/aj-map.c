@@ -1,0 +1,227 @@
+/* aj-map: metrics over a 2-D parameter grid, in gnuplot's grid format. */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+#define PI 3.14159265358979323846
+#define DEG (180 / PI)
+
+enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS, OPT_THETA_DEV,
+       OPT_CRITERION, OPT_MAX_TIME };
+
+static struct aj_cli cli;
+
+static void
+usage (int status)
+{
+  if (status != AJ_EXIT_OK)
+    aj_cli_usage_error (&cli, "bad usage");
+  printf ("Usage: %s --x NAME:MIN:MAX:N[:log|lin] --y NAME:MIN:MAX:N[:log|lin] [OPTION]...\n"
+          "Evaluate metrics at every point of a 2-D parameter grid and print them\n"
+          "in gnuplot's grid format: columns named after the two axes, then one\n"
+          "per metric; x varies fastest and a blank line ends each run of x.\n"
+          "Points run in parallel (OpenMP); rows are written in order as soon as\n"
+          "they are complete.  A failed point is written as nan and reported on\n"
+          "stderr.\n\n"
+          "Grid:\n"
+          "      --x SPEC, --y SPEC   axes: NAME one of eta_a eta_fl eta_ext eta_eff\n"
+          "                       eta_p mu_j mu_m gamma inertia lmin freq amplitude;\n"
+          "                       N points, log-spaced (default) or lin; a log axis\n"
+          "                       needs MIN > 0\n"
+          "      --metric LIST    comma list of p2p bias amp1 phase1 thd ext fl\n"
+          "                       nl_ratio relax lin_p2p rho regime (p2p); columns\n"
+          "                       p2p_deg bias_deg amp1_deg phase1_deg thd ext_deg\n"
+          "                       fl_deg nl_ratio relax lin_p2p_deg rho_db regime\n"
+          "      --threads N      threads, 0 for all cores (0)\n"
+          "Relaxation (the relax metric, as aj-relax: mu_j = 0 unless --mu-j is\n"
+          "given or mu_j is an axis):\n"
+          "      --theta-dev DEG  initial deviation, non-zero (30)\n"
+          "      --criterion first|settle   (first)\n"
+          "      --max-time T     relaxation time cap (1e5)\n\n", cli.prog);
+  aj_cli_help_sim (stdout);
+  aj_cli_help_common (stdout);
+  exit (AJ_EXIT_OK);
+}
+
+static void
+parse_axis (const char *opt, const char *arg, aj_axis *axis)
+{
+  const char *why = NULL;
+  if (aj_axis_parse (arg, axis, &why) != AJ_OK)
+    aj_cli_usage_error (&cli, "%s: invalid axis '%s' (%s)", opt, arg, why);
+}
+
+static void
+parse_metrics (const char *arg, aj_map_spec *m)
+{
+  char buf[512];
+  if (strlen (arg) >= sizeof buf || *arg == '\0')
+    aj_cli_usage_error (&cli, "--metric: invalid value '%s'", arg);
+  strcpy (buf, arg);
+  m->nmetrics = 0;
+  for (char *tok = strtok (buf, ","); tok; tok = strtok (NULL, ","))
+    {
+      int k = aj_name_lookup (aj_metric_names, tok);
+      if (k < 0)
+        aj_cli_usage_error (&cli, "--metric: unknown metric '%s' (expected p2p bias amp1 "
+                            "phase1 thd ext fl nl_ratio relax lin_p2p rho regime)", tok);
+      for (size_t j = 0; j < m->nmetrics; j++)
+        if (m->metrics[j] == (aj_metric) k)
+          aj_cli_usage_error (&cli, "--metric: '%s' is listed twice", tok);
+      m->metrics[m->nmetrics++] = k;
+    }
+  if (m->nmetrics == 0 || arg[strlen (arg) - 1] == ',' || arg[0] == ',' || strstr (arg, ",,"))
+    aj_cli_usage_error (&cli, "--metric: invalid value '%s'", arg);
+}
+
+/* Axes that would set the same parameter twice. */
+static int
+overlap (int a, int b)
+{
+  const char *n1 = aj_axis_names[a], *n2 = aj_axis_names[b];
+  if (a == b)
+    return 1;
+  const char *eta[] = { "eta_a", "eta_fl", "eta_ext", "eta_eff" };
+  int e1 = 0, e2 = 0;
+  for (int i = 0; i < 4; i++)
+    e1 |= strcmp (n1, eta[i]) == 0, e2 |= strcmp (n2, eta[i]) == 0;
+  return e1 && e2 && !((strcmp (n1, "eta_fl") == 0 && strcmp (n2, "eta_ext") == 0)
+                       || (strcmp (n1, "eta_ext") == 0 && strcmp (n2, "eta_fl") == 0));
+}
+
+static int
+wants_relax (const aj_map_spec *m)
+{
+  for (size_t k = 0; k < m->nmetrics; k++)
+    if (m->metrics[k] == AJ_METRIC_RELAX)
+      return 1;
+  return 0;
+}
+
+typedef struct
+{
+  const aj_map_spec *m;
+  int failed;
+} row_state;
+
+static int
+write_row (size_t iy, const double x[], double y, const double values[],
+           const int status[], void *data)
+{
+  row_state *rs = data;
+  const aj_map_spec *m = rs->m;
+  for (size_t ix = 0; ix < m->x.n; ix++)
+    {
+      if (status[ix])
+        {
+          fprintf (stderr, "%s: %s = %g, %s = %g: %s\n", cli.prog, aj_axis_names[m->x.param],
+                   x[ix], aj_axis_names[m->y.param], y, aj_strerror (status[ix]));
+          rs->failed = status[ix];
+        }
+      aj_cli_field (&cli, x[ix]);
+      aj_cli_field (&cli, y);
+      for (size_t k = 0; k < m->nmetrics; k++)
+        {
+          double v = values[ix * m->nmetrics + k];
+          aj_cli_field (&cli, aj_metric_is_angle (m->metrics[k]) ? v * DEG : v);
+        }
+      aj_cli_end_row (&cli);
+    }
+  aj_cli_blank_line (&cli);
+  fflush (cli.out);
+  aj_cli_progress (&cli, iy + 1, m->y.n);
+  if (rs->failed && cli.strict)
+    return rs->failed;
+  return ferror (cli.out) ? GSL_EFAILED : 0;
+}
+
+int
+main (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
+    { "x", required_argument, NULL, OPT_X },
+    { "y", required_argument, NULL, OPT_Y },
+    { "metric", required_argument, NULL, OPT_METRIC },
+    { "threads", required_argument, NULL, OPT_THREADS },
+    { "theta-dev", required_argument, NULL, OPT_THETA_DEV },
+    { "criterion", required_argument, NULL, OPT_CRITERION },
+    { "max-time", required_argument, NULL, OPT_MAX_TIME },
+    { NULL, 0, NULL, 0 }
+  };
+  aj_map_spec m;
+  int c, have_x = 0, have_y = 0;
+  aj_map_spec_default (&m);
+  m.metrics[0] = AJ_METRIC_P2P;
+  m.nmetrics = 1;
+  aj_cli_init (&cli, "aj-map");
+  cli.simulates = 1;
+  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
+    switch (c)
+      {
+      case OPT_X: parse_axis ("--x", optarg, &m.x); have_x = 1; break;
+      case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
+      case OPT_METRIC: parse_metrics (optarg, &m); break;
+      case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
+      case OPT_THETA_DEV:
+        m.relax.theta_dev = aj_cli_double (&cli, "--theta-dev", optarg) / DEG;
+        if (m.relax.theta_dev == 0)
+          aj_cli_usage_error (&cli, "--theta-dev: invalid value '%s' (expected a non-zero angle)", optarg);
+        break;
+      case OPT_CRITERION:
+        m.relax.criterion = aj_cli_choice (&cli, "--criterion", optarg, aj_relax_criterion_names);
+        break;
+      case OPT_MAX_TIME: m.relax.max_time = aj_cli_positive (&cli, "--max-time", optarg); break;
+      default:
+        if (!aj_cli_common (&cli, c, optarg, argv, usage))
+          usage (AJ_EXIT_USAGE);
+      }
+  if (!have_x || !have_y)
+    aj_cli_usage_error (&cli, "both --x and --y are required");
+  if (overlap (m.x.param, m.y.param))
+    aj_cli_usage_error (&cli, "--x %s and --y %s set the same parameter",
+                        aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
+  for (int a = 0; a < 2; a++)
+    {
+      const char *name = aj_axis_names[a ? m.y.param : m.x.param];
+      int eta_axis = strncmp (name, "eta_", 4) == 0 && strcmp (name, "eta_p") != 0;
+      if (eta_axis && !isnan (cli.eta_eff))
+        aj_cli_usage_error (&cli, "--eta-eff conflicts with the axis %s", name);
+      if (strcmp (name, "eta_eff") == 0 && cli.eta_option)
+        aj_cli_usage_error (&cli, "the axis eta_eff conflicts with %s", cli.eta_option);
+    }
+  aj_cli_ready (&cli, argc, argv);
+  m.eta_eff = cli.eta_eff;
+  m.sim = cli.sim;
+  m.steady.max_periods = cli.max_periods;
+  m.steady.tol = cli.steady_tol;
+  m.steady.nharm = cli.harmonics;
+  m.relax_passive = !cli.mu_j_given && strcmp (aj_axis_names[m.x.param], "mu_j") != 0
+                    && strcmp (aj_axis_names[m.y.param], "mu_j") != 0;
+
+  aj_cli_header (&cli);
+  const aj_axis *axes[2] = { &m.x, &m.y };
+  for (int a = 0; a < 2; a++)
+    aj_cli_comment (&cli, a ? "y" : "x", "%s:%.17g:%.17g:%zu:%s", aj_axis_names[axes[a]->param],
+                    axes[a]->min, axes[a]->max, axes[a]->n, axes[a]->log ? "log" : "lin");
+  if (wants_relax (&m))
+    aj_cli_comment (&cli, "relax", "theta_dev_deg %.17g, criterion %s, max_time %g, mu_j %s",
+                    m.relax.theta_dev * DEG, aj_relax_criterion_names[m.relax.criterion],
+                    m.relax.max_time, m.relax_passive ? "0" : "as given");
+  char names[512];
+  snprintf (names, sizeof names, "%s %s", aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
+  for (size_t k = 0; k < m.nmetrics; k++)
+    snprintf (names + strlen (names), sizeof names - strlen (names), " %s",
+              aj_metric_columns[m.metrics[k]]);
+  aj_cli_columns (&cli, names);
+
+  row_state rs = { &m, 0 };
+  int status = aj_map_run (&m, &cli.p, write_row, &rs);
+  if (status)
+    aj_cli_die (&cli, status, rs.failed ? "a point failed (--strict)" : "mapping");
+  return aj_cli_finish (&cli);
+}

@@ -1,0 +1,103 @@
+/* aj-relax: the passive relaxation time of the joint (paper Fig. 2). */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+#define PI 3.14159265358979323846
+#define DEG (180 / PI)
+
+enum { OPT_THETA_DEV = AJ_CLI_TOOL, OPT_CRITERION, OPT_MAX_TIME };
+
+static struct aj_cli cli;
+
+static void
+usage (int status)
+{
+  if (status != AJ_EXIT_OK)
+    aj_cli_usage_error (&cli, "bad usage");
+  printf ("Usage: %s [OPTION]...\n"
+          "Release the joint at rest from theta* + theta_dev with no drive and\n"
+          "print 'key value' lines: tau_relax (the model, by event detection),\n"
+          "tau_lin (its linearisation at theta*, in closed form), damping (over,\n"
+          "critical or under, from the linear eigenvalues), theta_star_deg, k, c.\n"
+          "theta* is theta_rest unless --gravity printed moves it.  The muscles\n"
+          "are off (mu_j = 0, the paper's passive joint) unless --mu-j is given;\n"
+          "then they act at the operating-point activation.\n\n"
+          "Relaxation:\n"
+          "      --theta-dev DEG  initial deviation, non-zero; negative flexes (30)\n"
+          "      --criterion first|settle   first time |theta - theta*| <=\n"
+          "                       |theta_dev|/e, or the last time it is above (first)\n"
+          "      --max-time T     give up after T units of time: exit 1 (1e5)\n\n",
+          cli.prog);
+  aj_cli_help_sim (stdout);
+  aj_cli_help_common (stdout);
+  exit (AJ_EXIT_OK);
+}
+
+int
+main (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
+    { "theta-dev", required_argument, NULL, OPT_THETA_DEV },
+    { "criterion", required_argument, NULL, OPT_CRITERION },
+    { "max-time", required_argument, NULL, OPT_MAX_TIME },
+    { NULL, 0, NULL, 0 }
+  };
+  aj_relax_options ro;
+  int c;
+  aj_relax_options_default (&ro);
+  aj_cli_init (&cli, "aj-relax");
+  cli.simulates = 1;
+  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
+    switch (c)
+      {
+      case OPT_THETA_DEV:
+        ro.theta_dev = aj_cli_double (&cli, "--theta-dev", optarg) / DEG;
+        if (ro.theta_dev == 0)
+          aj_cli_usage_error (&cli, "--theta-dev: invalid value '%s' (expected a non-zero angle)", optarg);
+        break;
+      case OPT_CRITERION:
+        ro.criterion = aj_cli_choice (&cli, "--criterion", optarg, aj_relax_criterion_names);
+        break;
+      case OPT_MAX_TIME: ro.max_time = aj_cli_positive (&cli, "--max-time", optarg); break;
+      default:
+        if (!aj_cli_common (&cli, c, optarg, argv, usage))
+          usage (AJ_EXIT_USAGE);
+      }
+  if (!cli.mu_j_given)
+    cli.p.mu_j = 0;
+  aj_cli_ready (&cli, argc, argv);
+  cli.p.drive = AJ_DRIVE_NONE;
+  cli.p.amplitude = 0;
+
+  aj_sim *sim = aj_sim_alloc (&cli.p, &cli.sim);
+  if (sim == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  aj_relax_result res;
+  int status = aj_relax_run (sim, &cli.p, &ro, &res);
+  if (status == AJ_ENORELAX)
+    {
+      fprintf (stderr, "%s: never relaxed within --max-time %g\n", cli.prog, ro.max_time);
+      exit (AJ_EXIT_FAIL);
+    }
+  if (status)
+    aj_cli_die (&cli, status, "relaxing");
+  aj_sim_free (sim);
+
+  aj_cli_header (&cli);
+  aj_cli_comment (&cli, "theta_dev_deg", "%.17g", ro.theta_dev * DEG);
+  aj_cli_comment (&cli, "criterion", "%s", aj_relax_criterion_names[ro.criterion]);
+  aj_cli_comment (&cli, "max_time", "%g", ro.max_time);
+  aj_cli_columns (&cli, "key value");
+  aj_cli_kv (&cli, "tau_relax", res.tau_relax);
+  aj_cli_kv (&cli, "tau_lin", res.tau_lin);
+  aj_cli_kv_text (&cli, "damping", aj_damping_names[res.damping]);
+  aj_cli_kv (&cli, "theta_star_deg", res.theta_star * DEG);
+  aj_cli_kv (&cli, "k", res.k);
+  aj_cli_kv (&cli, "c", res.c);
+  return aj_cli_finish (&cli);
+}

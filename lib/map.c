@@ -1,0 +1,422 @@
+/* map.c: metrics over a 2-D parameter grid, computed in parallel and
+   handed back row by row in grid order. */
+#include <config.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include "internal.h"
+
+const char *const aj_metric_names[] = { "p2p", "bias", "amp1", "phase1", "thd", "ext",
+  "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", NULL };
+const char *const aj_metric_columns[] = { "p2p_deg", "bias_deg", "amp1_deg", "phase1_deg",
+  "thd", "ext_deg", "fl_deg", "nl_ratio", "relax", "lin_p2p_deg", "rho_db", "regime", NULL };
+const char *const aj_axis_names[] = { "eta_a", "eta_fl", "eta_ext", "eta_eff", "eta_p",
+  "mu_j", "mu_m", "gamma", "inertia", "lmin", "freq", "amplitude", NULL };
+enum { AXIS_ETA_EFF = 3 };
+
+int
+aj_metric_is_angle (aj_metric m)
+{
+  switch (m)
+    {
+    case AJ_METRIC_P2P: case AJ_METRIC_BIAS: case AJ_METRIC_AMP1: case AJ_METRIC_PHASE1:
+    case AJ_METRIC_EXT: case AJ_METRIC_FL: case AJ_METRIC_LIN_P2P:
+      return 1;
+    default:
+      return 0;
+    }
+}
+
+/* ------------------------------------------------------------------ axes */
+
+static int
+axis_fail (const char **why, const char *text, int status)
+{
+  if (why)
+    *why = text;
+  return aj__fail (status);
+}
+
+static int
+parse_number (const char *s, size_t len, double *v)
+{
+  char buf[64], *end;
+  if (len == 0 || len >= sizeof buf)
+    return 0;
+  memcpy (buf, s, len);
+  buf[len] = '\0';
+  *v = strtod (buf, &end);
+  return *end == '\0' && isfinite (*v);
+}
+
+int
+aj_axis_parse (const char *spec, aj_axis *axis, const char **why)
+{
+  const char *field[6];
+  size_t len[6], nf = 0;
+  const char *p = spec;
+  while (nf < 6)
+    {
+      const char *colon = strchr (p, ':');
+      field[nf] = p;
+      len[nf] = colon ? (size_t) (colon - p) : strlen (p);
+      nf++;
+      if (!colon)
+        break;
+      p = colon + 1;
+    }
+  if (nf < 4 || nf > 5 || (nf == 5 && strchr (field[4], ':')))
+    return axis_fail (why, "expected NAME:MIN:MAX:N[:log|lin]", AJ_ESYNTAX);
+  aj_axis a = { .param = -1, .log = 1 };
+  for (int i = 0; aj_axis_names[i]; i++)
+    if (strlen (aj_axis_names[i]) == len[0] && strncmp (aj_axis_names[i], field[0], len[0]) == 0)
+      a.param = i;
+  if (a.param < 0)
+    return axis_fail (why, "unknown parameter (eta_a eta_fl eta_ext eta_eff eta_p mu_j mu_m "
+                      "gamma inertia lmin freq amplitude)", AJ_ESYNTAX);
+  if (!parse_number (field[1], len[1], &a.min) || !parse_number (field[2], len[2], &a.max))
+    return axis_fail (why, "MIN and MAX must be finite numbers", AJ_ESYNTAX);
+  char nbuf[32], *end;
+  if (len[3] == 0 || len[3] >= sizeof nbuf)
+    return axis_fail (why, "N must be a whole number >= 1", AJ_ESYNTAX);
+  memcpy (nbuf, field[3], len[3]);
+  nbuf[len[3]] = '\0';
+  long n = strtol (nbuf, &end, 10);
+  if (*end != '\0' || n < 1 || n > 100000000)
+    return axis_fail (why, "N must be a whole number from 1 to 1e8", AJ_ESYNTAX);
+  a.n = (size_t) n;
+  if (nf == 5)
+    {
+      if (strcmp (field[4], "log") == 0)
+        a.log = 1;
+      else if (strcmp (field[4], "lin") == 0)
+        a.log = 0;
+      else
+        return axis_fail (why, "the scale must be log or lin", AJ_ESYNTAX);
+    }
+  if (a.min > a.max)
+    return axis_fail (why, "MIN is above MAX", GSL_EDOM);
+  if (a.log && a.min <= 0)
+    return axis_fail (why, "a log axis needs MIN > 0 (say :lin)", GSL_EDOM);
+  /* Both ends must be valid values of the parameter. */
+  aj_params probe;
+  aj_params_default (&probe);
+  for (int end_i = 0; end_i < 2; end_i++)
+    {
+      double v = end_i ? a.max : a.min;
+      int ok = a.param == AXIS_ETA_EFF ? aj_params_set_eta_eff (&probe, v) == AJ_OK
+                                       : aj_params_set (&probe, aj_axis_names[a.param], v) == AJ_OK;
+      if (!ok)
+        return axis_fail (why, "an end is outside the parameter's range", GSL_EDOM);
+    }
+  *axis = a;
+  return AJ_OK;
+}
+
+double
+aj_axis_value (const aj_axis *a, size_t i)
+{
+  if (a->n == 1 || i == 0)
+    return a->min;
+  if (i + 1 >= a->n)
+    return a->max;
+  double u = (double) i / (double) (a->n - 1);
+  return a->log ? a->min * pow (a->max / a->min, u) : a->min + (a->max - a->min) * u;
+}
+
+/* ------------------------------------------------------------------ spec */
+
+void
+aj_map_spec_default (aj_map_spec *m)
+{
+  aj_params p;
+  aj_params_default (&p);
+  memset (m, 0, sizeof *m);
+  m->eta_eff = NAN;
+  m->relax_passive = 1;
+  aj_relax_options_default (&m->relax);
+  aj_sim_options_default (&m->sim);
+  aj_steady_options_default (&m->steady, &p);
+  m->threads = 0;
+}
+
+int
+aj_map_params (const aj_map_spec *m, const aj_params *base, size_t ix, size_t iy,
+               aj_params *p)
+{
+  const aj_axis *axes[2] = { &m->x, &m->y };
+  size_t idx[2] = { ix, iy };
+  double eta_eff = m->eta_eff;
+  *p = *base;
+  for (int a = 0; a < 2; a++)
+    {
+      double v = aj_axis_value (axes[a], idx[a]);
+      if (axes[a]->param == AXIS_ETA_EFF)
+        eta_eff = v;
+      else
+        {
+          int status = aj_params_set (p, aj_axis_names[axes[a]->param], v);
+          if (status)
+            return status;
+        }
+    }
+  if (!isnan (eta_eff))
+    return aj_params_set_eta_eff (p, eta_eff);
+  return AJ_OK;
+}
+
+/* ------------------------------------------------------- one grid point */
+
+typedef struct
+{
+  aj_response *resp;
+  aj_sim *sim;
+  aj_steady_ws *steady;
+} point_ws;
+
+static void
+point_ws_free (point_ws *w)
+{
+  /* FFTW's planner is not thread-safe: plans are made and destroyed one
+     thread at a time. */
+#pragma omp critical (aj_fftw_planner)
+  {
+    aj_response_free (w->resp);
+    aj_steady_ws_free (w->steady);
+  }
+  aj_sim_free (w->sim);
+}
+
+static int
+point_ws_alloc (point_ws *w, const aj_map_spec *m, const aj_params *base)
+{
+#pragma omp critical (aj_fftw_planner)
+  {
+    w->resp = aj_response_alloc (4096);
+    w->steady = aj_steady_ws_alloc (m->steady.samples);
+  }
+  w->sim = aj_sim_alloc (base, &m->sim);
+  if (w->resp && w->steady && w->sim)
+    return AJ_OK;
+  point_ws_free (w);
+  AJ_FAIL (GSL_ENOMEM);
+}
+
+static int
+wants (const aj_map_spec *m, aj_metric first, aj_metric last)
+{
+  for (size_t k = 0; k < m->nmetrics; k++)
+    if (m->metrics[k] >= first && m->metrics[k] <= last)
+      return 1;
+  return 0;
+}
+
+static int
+eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
+{
+  double v[AJ_NMETRICS];
+  int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO);
+  int need_lin = need_nl || wants (m, AJ_METRIC_NL_RATIO, AJ_METRIC_NL_RATIO)
+                 || wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME);
+  int status;
+  for (int k = 0; k < AJ_NMETRICS; k++)
+    v[k] = NAN;
+  if (need_lin)
+    {
+      aj_response_point lp;
+      if ((status = aj_response_setup (w->resp, p))
+          || (status = aj_response_eval (w->resp, p->freq, 0, NULL, &lp)))
+        return status;
+      v[AJ_METRIC_LIN_P2P] = lp.p2p;
+      v[AJ_METRIC_RHO] = lp.rho_db;
+      v[AJ_METRIC_REGIME] = lp.regime;
+    }
+  if (need_nl)
+    {
+      aj_steady_options so = m->steady;
+      aj_steady st;
+      double y0[AJ_DIM] = { aj_response_linear (w->resp)->theta_star, 0 };
+      so.freq = p->freq, so.phase = p->phase, so.reference = p->theta_rest;
+      if ((status = aj_sim_set_params (w->sim, p)) || (status = aj_sim_reset (w->sim, 0, y0))
+          || (status = aj_steady_state (w->sim, w->steady, &so, &st)))
+        return status;
+      v[AJ_METRIC_P2P] = st.p2p;
+      v[AJ_METRIC_BIAS] = st.bias;
+      v[AJ_METRIC_AMP1] = st.h[1].amp;
+      v[AJ_METRIC_PHASE1] = st.h[1].phase;
+      v[AJ_METRIC_THD] = st.thd;
+      v[AJ_METRIC_EXT] = st.ext;
+      v[AJ_METRIC_FL] = st.fl;
+      v[AJ_METRIC_NL_RATIO] = st.p2p / v[AJ_METRIC_LIN_P2P];
+    }
+  if (wants (m, AJ_METRIC_RELAX, AJ_METRIC_RELAX))
+    {
+      aj_params q = *p;
+      aj_relax_result rr;
+      if (m->relax_passive)
+        q.mu_j = 0;
+      if ((status = aj_relax_run (w->sim, &q, &m->relax, &rr)))
+        return status;
+      v[AJ_METRIC_RELAX] = rr.tau_relax;
+    }
+  for (size_t k = 0; k < m->nmetrics; k++)
+    out[k] = v[m->metrics[k]];
+  return AJ_OK;
+}
+
+/* ------------------------------------------------------------- the grid */
+
+#define WINDOW_ROWS 4   /* rows in flight beyond the next one to be handed out */
+
+typedef struct
+{
+  const aj_map_spec *m;
+  const aj_params *base;
+  aj_map_row_fn fn;
+  void *data;
+  size_t nx, ny, window;       /* window: rows held */
+  double *values, *xs;         /* window * nx * nmetrics; nx */
+  int *status, *done;          /* window * nx */
+  size_t emitted;              /* rows handed out */
+  int stop;                    /* a non-zero from FN, or an allocation failure */
+} grid;
+
+/* Hand out every complete row at the front of the window (one thread). */
+static void
+emit_rows (grid *g)
+{
+  for (;;)
+    {
+      size_t row, slot;
+      int stop;
+#pragma omp atomic read seq_cst
+      row = g->emitted;
+#pragma omp atomic read seq_cst
+      stop = g->stop;
+      if (row >= g->ny || stop)
+        return;
+      slot = row % g->window;
+      for (size_t ix = 0; ix < g->nx; ix++)
+        {
+          int d;
+#pragma omp atomic read seq_cst
+          d = g->done[slot * g->nx + ix];
+          if (!d)
+            return;
+        }
+      int rc = g->fn (row, g->xs, aj_axis_value (&g->m->y, row),
+                      g->values + slot * g->nx * g->m->nmetrics, g->status + slot * g->nx,
+                      g->data);
+      for (size_t ix = 0; ix < g->nx; ix++)
+        g->done[slot * g->nx + ix] = 0;
+      if (rc)
+        {
+#pragma omp atomic write seq_cst
+          g->stop = rc;
+        }
+#pragma omp atomic write seq_cst
+      g->emitted = row + 1;
+    }
+}
+
+int
+aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void *data)
+{
+  int status = aj_params_check (base, NULL);
+  if (status)
+    return status;
+  if (m->nmetrics == 0 || m->nmetrics > AJ_NMETRICS || m->x.n == 0 || m->y.n == 0)
+    AJ_FAIL (GSL_EINVAL);
+  grid g = { .m = m, .base = base, .fn = fn, .data = data, .nx = m->x.n, .ny = m->y.n };
+  g.window = WINDOW_ROWS + 1;
+  if (g.window > g.ny)
+    g.window = g.ny;
+  size_t slots = g.window * g.nx, total = g.nx * g.ny, next = 0;
+  g.values = malloc (slots * m->nmetrics * sizeof *g.values);
+  g.xs = malloc (g.nx * sizeof *g.xs);
+  g.status = malloc (slots * sizeof *g.status);
+  g.done = calloc (slots, sizeof *g.done);
+  if (!g.values || !g.xs || !g.status || !g.done)
+    {
+      free (g.values), free (g.xs), free (g.status), free (g.done);
+      AJ_FAIL (GSL_ENOMEM);
+    }
+  for (size_t ix = 0; ix < g.nx; ix++)
+    g.xs[ix] = aj_axis_value (&m->x, ix);
+
+  int threads = m->threads;
+#ifdef _OPENMP
+  if (threads <= 0)
+    threads = omp_get_max_threads ();
+#else
+  threads = 1;
+#endif
+#pragma omp parallel num_threads (threads)
+  {
+    int leader = 1;
+#ifdef _OPENMP
+    leader = omp_get_thread_num () == 0;
+#endif
+    point_ws w;
+    int ws_status = point_ws_alloc (&w, m, base);
+    if (ws_status)
+      {
+#pragma omp atomic write seq_cst
+        g.stop = ws_status;
+      }
+    for (;;)
+      {
+        size_t i, emitted;
+        int stop;
+#pragma omp atomic capture seq_cst
+        i = next++;
+        if (i >= total)
+          break;
+        size_t row = i / g.nx, slot = (row % g.window) * g.nx + i % g.nx;
+        /* Wait for the window to reach this row: the leader hands rows out
+           meanwhile, the others yield. */
+        for (;;)
+          {
+#pragma omp atomic read seq_cst
+            emitted = g.emitted;
+#pragma omp atomic read seq_cst
+            stop = g.stop;
+            if (stop || row < emitted + g.window)
+              break;
+            if (leader)
+              emit_rows (&g);
+            else
+              {
+#pragma omp taskyield
+              }
+          }
+        if (stop)
+          break;
+        aj_params p;
+        int st = aj_map_params (m, base, i % g.nx, row, &p);
+        double *out = g.values + slot * m->nmetrics;
+        if (!st)
+          st = eval_point (&w, m, &p, out);
+        if (st)
+          for (size_t k = 0; k < m->nmetrics; k++)
+            out[k] = NAN;
+        g.status[slot] = st;
+#pragma omp atomic write seq_cst
+        g.done[slot] = 1;
+        if (leader)
+          emit_rows (&g);
+      }
+    if (!ws_status)
+      point_ws_free (&w);
+#pragma omp barrier
+    if (leader)
+      emit_rows (&g);
+  }
+  status = g.stop;
+  free (g.values), free (g.xs), free (g.status), free (g.done);
+  return status;
+}
