@@ -38,7 +38,8 @@ check_LIBRARIES = tests/libtap.a
 tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
-	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady
+	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
+	tests/t-relax tests/t-map
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -48,10 +49,12 @@ tests_t_spectrum_LDADD = $(TEST_LDADD)
 tests_t_response_LDADD = $(TEST_LDADD)
 tests_t_simulate_LDADD = $(TEST_LDADD)
 tests_t_steady_LDADD = $(TEST_LDADD)
+tests_t_relax_LDADD = $(TEST_LDADD)
+tests_t_map_LDADD = $(TEST_LDADD)
 examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
-	tests/cli-sim.sh tests/cli-sweep.sh \
+	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
 	tests/examples.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh

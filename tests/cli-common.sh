@@ -2,7 +2,7 @@
 # and bad input exits 2 with one line on stderr and nothing on stdout.
 . "$top_srcdir/tests/lib.sh"
 
-TOOLS="aj-linear aj-bode aj-sim aj-sweep"
+TOOLS="aj-linear aj-bode aj-sim aj-sweep aj-relax"
 
 # Bad values for the shared options: non-numeric, nan, inf, trailing junk,
 # out of MODEL.md's ranges, overflow, unknown names and options.
