@@ -31,6 +31,7 @@ bin_aj_relax_SOURCES = bin/aj-relax.c
 bin_aj_map_SOURCES = bin/aj-map.c
 
 dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/aj-sim.1 man/aj-sweep.1 \
+	man/aj-relax.1 man/aj-map.1 \
 	man/libasymjoint.3 man/asymjoint.7
 
 # ------------------------------------------------------------------ tests
@@ -55,7 +56,7 @@ examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
-	tests/examples.sh tests/man-pages.sh
+	tests/examples.sh tests/figures.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -66,8 +67,9 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 	export top_srcdir top_builddir GNUPLOT GROFF;
 
 # ----------------------------------------------------------------- examples
-dist_noinst_DATA = examples/bode.gp examples/sweep.gp
-dist_noinst_SCRIPTS = examples/sweep.sh
+dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/paper/style.gp \
+	examples/paper/fig2.gp examples/paper/fig3.gp examples/paper/fig4.gp
+dist_noinst_SCRIPTS = examples/sweep.sh examples/paper/render.sh examples/paper/claims.sh
 EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md
 
 # The installed library, headers and pkg-config file, used as a user would.
@@ -84,3 +86,11 @@ installcheck-local:
 CLEANFILES = tests/*.tmp
 clean-local:
 	-rm -rf tests/tmp.* installcheck.tmp
+
+# The paper's figures (examples/paper/render.sh): N x N maps (N = 40 here;
+# N=200 for publication), PNGs copied to doc/ for the README.
+N = 40
+figures: all
+	N=$(N) AJ_BIN=$(abs_top_builddir)/bin $(SHELL) $(top_srcdir)/examples/paper/render.sh out/paper
+	cp out/paper/fig2.png out/paper/fig3.png out/paper/fig4.png $(top_srcdir)/doc/
+.PHONY: figures

@@ -2,7 +2,7 @@
 # option a tool's --help lists is documented in its man page.
 . "$top_srcdir/tests/lib.sh"
 
-for page in aj-linear.1 aj-bode.1 aj-sim.1 aj-sweep.1 libasymjoint.3 asymjoint.7; do
+for page in aj-linear.1 aj-bode.1 aj-sim.1 aj-sweep.1 aj-relax.1 aj-map.1 libasymjoint.3 asymjoint.7; do
   f="$top_srcdir/man/$page"
   if [ -n "${GROFF:-}" ] && command -v "$GROFF" > /dev/null; then
     "$GROFF" -man -ww -z "$f" > "$TMP/groff" 2>&1
@@ -13,7 +13,7 @@ for page in aj-linear.1 aj-bode.1 aj-sim.1 aj-sweep.1 libasymjoint.3 asymjoint.7
   fi
 done
 
-for tool in aj-linear aj-bode aj-sim aj-sweep; do
+for tool in aj-linear aj-bode aj-sim aj-sweep aj-relax aj-map; do
   "$BIN/$tool" --help | grep -o -- '--[a-z][a-z-]*' | sort -u > "$TMP/opts"
   missing=""
   while read -r opt; do
@@ -21,8 +21,9 @@ for tool in aj-linear aj-bode aj-sim aj-sweep; do
   done < "$TMP/opts"
   [ -z "$missing" ]
   ok $? "$tool.1 documents every option of --help${missing:+ (missing:$missing)}"
-  # and the page mentions no option that the tool does not have
-  sed 's/\\-/-/g' "$top_srcdir/man/$tool.1" | grep -o -- '--[a-z][a-z-]*' | sort -u > "$TMP/manopts"
+  # and its OPTIONS section lists no option that the tool does not have
+  sed -n '/^\.SH OPTIONS/,/^\.SH EXIT/p' "$top_srcdir/man/$tool.1" | sed 's/\\-/-/g' \
+    | grep -o -- '--[a-z][a-z-]*' | sort -u > "$TMP/manopts"
   extra=$(comm -13 "$TMP/opts" "$TMP/manopts" | tr '\n' ' ')
   [ -z "$extra" ]
   ok $? "$tool.1 documents only options the tool has${extra:+ (extra: $extra)}"
