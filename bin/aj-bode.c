@@ -8,7 +8,7 @@
 #include "cli.h"
 
 #define PI 3.14159265358979323846
-#define DEG (180 / PI)
+#define DEG AJ_CLI_DEG
 #define RESONANCE_POINTS 41    /* extra points across a lightly damped peak */
 
 enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS, OPT_INPUT };

@@ -7,7 +7,7 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-#define DEG (180 / 3.14159265358979323846)
+#define DEG AJ_CLI_DEG
 
 static struct aj_cli cli;
 

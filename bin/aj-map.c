@@ -7,11 +7,9 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-#define PI 3.14159265358979323846
-#define DEG (180 / PI)
+#define DEG AJ_CLI_DEG
 
-enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS, OPT_THETA_DEV,
-       OPT_CRITERION, OPT_MAX_TIME };
+enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS };
 
 static struct aj_cli cli;
 
@@ -37,11 +35,9 @@ usage (int status)
           "                       p2p_deg bias_deg amp1_deg phase1_deg thd ext_deg\n"
           "                       fl_deg nl_ratio relax lin_p2p_deg rho_db regime\n"
           "      --threads N      threads, 0 for all cores (0)\n"
-          "Relaxation (the relax metric, as aj-relax: mu_j = 0 unless --mu-j is\n"
-          "given or mu_j is an axis):\n"
-          "      --theta-dev DEG  initial deviation, non-zero (30)\n"
-          "      --criterion first|settle   (first)\n"
-          "      --max-time T     relaxation time cap (1e5)\n\n", cli.prog);
+          "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
+          "unless --mu-j is given or mu_j is an axis).\n\n", cli.prog);
+  aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
@@ -143,14 +139,11 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
     { "x", required_argument, NULL, OPT_X },
     { "y", required_argument, NULL, OPT_Y },
     { "metric", required_argument, NULL, OPT_METRIC },
     { "threads", required_argument, NULL, OPT_THREADS },
-    { "theta-dev", required_argument, NULL, OPT_THETA_DEV },
-    { "criterion", required_argument, NULL, OPT_CRITERION },
-    { "max-time", required_argument, NULL, OPT_MAX_TIME },
     { NULL, 0, NULL, 0 }
   };
   aj_map_spec m;
@@ -167,15 +160,6 @@ main (int argc, char **argv)
       case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
       case OPT_METRIC: parse_metrics (optarg, &m); break;
       case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
-      case OPT_THETA_DEV:
-        m.relax.theta_dev = aj_cli_double (&cli, "--theta-dev", optarg) / DEG;
-        if (m.relax.theta_dev == 0)
-          aj_cli_usage_error (&cli, "--theta-dev: invalid value '%s' (expected a non-zero angle)", optarg);
-        break;
-      case OPT_CRITERION:
-        m.relax.criterion = aj_cli_choice (&cli, "--criterion", optarg, aj_relax_criterion_names);
-        break;
-      case OPT_MAX_TIME: m.relax.max_time = aj_cli_positive (&cli, "--max-time", optarg); break;
       default:
         if (!aj_cli_common (&cli, c, optarg, argv, usage))
           usage (AJ_EXIT_USAGE);
@@ -196,6 +180,7 @@ main (int argc, char **argv)
     }
   aj_cli_ready (&cli, argc, argv);
   m.eta_eff = cli.eta_eff;
+  m.relax = cli.relax;
   m.sim = cli.sim;
   m.steady.max_periods = cli.max_periods;
   m.steady.tol = cli.steady_tol;

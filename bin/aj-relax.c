@@ -6,10 +6,7 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-#define PI 3.14159265358979323846
-#define DEG (180 / PI)
-
-enum { OPT_THETA_DEV = AJ_CLI_TOOL, OPT_CRITERION, OPT_MAX_TIME };
+#define DEG AJ_CLI_DEG
 
 static struct aj_cli cli;
 
@@ -25,13 +22,9 @@ usage (int status)
           "critical or under, from the linear eigenvalues), theta_star_deg, k, c.\n"
           "theta* is theta_rest unless --gravity printed moves it.  The muscles\n"
           "are off (mu_j = 0, the paper's passive joint) unless --mu-j is given;\n"
-          "then they act at the operating-point activation.\n\n"
-          "Relaxation:\n"
-          "      --theta-dev DEG  initial deviation, non-zero; negative flexes (30)\n"
-          "      --criterion first|settle   first time |theta - theta*| <=\n"
-          "                       |theta_dev|/e, or the last time it is above (first)\n"
-          "      --max-time T     give up after T units of time: exit 1 (1e5)\n\n",
-          cli.prog);
+          "then they act at the operating-point activation.  A joint that has\n"
+          "not relaxed by --max-time is a failure (exit 1).\n\n", cli.prog);
+  aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
@@ -41,36 +34,19 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
-    { "theta-dev", required_argument, NULL, OPT_THETA_DEV },
-    { "criterion", required_argument, NULL, OPT_CRITERION },
-    { "max-time", required_argument, NULL, OPT_MAX_TIME },
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
     { NULL, 0, NULL, 0 }
   };
-  aj_relax_options ro;
   int c;
-  aj_relax_options_default (&ro);
   aj_cli_init (&cli, "aj-relax");
   cli.simulates = 1;
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    switch (c)
-      {
-      case OPT_THETA_DEV:
-        ro.theta_dev = aj_cli_double (&cli, "--theta-dev", optarg) / DEG;
-        if (ro.theta_dev == 0)
-          aj_cli_usage_error (&cli, "--theta-dev: invalid value '%s' (expected a non-zero angle)", optarg);
-        break;
-      case OPT_CRITERION:
-        ro.criterion = aj_cli_choice (&cli, "--criterion", optarg, aj_relax_criterion_names);
-        break;
-      case OPT_MAX_TIME: ro.max_time = aj_cli_positive (&cli, "--max-time", optarg); break;
-      default:
-        if (!aj_cli_common (&cli, c, optarg, argv, usage))
-          usage (AJ_EXIT_USAGE);
-      }
+    if (!aj_cli_common (&cli, c, optarg, argv, usage))
+      usage (AJ_EXIT_USAGE);
   if (!cli.mu_j_given)
     cli.p.mu_j = 0;
   aj_cli_ready (&cli, argc, argv);
+  const aj_relax_options ro = cli.relax;
   cli.p.drive = AJ_DRIVE_NONE;
   cli.p.amplitude = 0;
 

@@ -6,8 +6,7 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-#define PI 3.14159265358979323846
-#define DEG (180 / PI)
+#define DEG AJ_CLI_DEG
 
 enum { OPT_PERIODS = AJ_CLI_TOOL, OPT_SAMPLES, OPT_THETA0, OPT_OMEGA0, OPT_STEADY };
 

@@ -7,8 +7,7 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-#define PI 3.14159265358979323846
-#define DEG (180 / PI)
+#define DEG AJ_CLI_DEG
 
 enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS };
 

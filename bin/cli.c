@@ -11,7 +11,6 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-#define PI 3.14159265358979323846
 
 /* The numeric parameter options, in the order of AJ_CLI_PARAM_OPTIONS. */
 static const struct
@@ -46,6 +45,7 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
   cli->max_periods = defaults.max_periods;
   cli->steady_tol = defaults.tol;
   cli->harmonics = defaults.nharm;
+  aj_relax_options_default (&cli->relax);
   gsl_set_error_handler_off ();
   opterr = 0;                   /* we word getopt's errors ourselves */
 }
@@ -158,7 +158,7 @@ set_param (struct aj_cli *cli, int index, const char *arg)
   if (!parse_double (arg, &v))
     bad_value (cli, opt, arg, aj_params_expect (field));
   if (param_options[index].degrees)
-    v *= PI / 180;
+    v /= AJ_CLI_DEG;
   if (aj_params_set (&cli->p, field, v) != AJ_OK)
     bad_value (cli, opt, arg, aj_params_expect (field));
   if (strncmp (field, "eta_", 4) == 0 && strcmp (field, "eta_p") != 0)
@@ -237,6 +237,17 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
       return 1;
     case AJ_OPT_HARMONICS:
       cli->harmonics = aj_cli_count (cli, "--harmonics", arg, 1, AJ_MAX_HARMONICS);
+      return 1;
+    case AJ_OPT_THETA_DEV:
+      cli->relax.theta_dev = aj_cli_double (cli, "--theta-dev", arg) / AJ_CLI_DEG;
+      if (cli->relax.theta_dev == 0)
+        bad_value (cli, "--theta-dev", arg, "a non-zero angle");
+      return 1;
+    case AJ_OPT_CRITERION:
+      cli->relax.criterion = aj_cli_choice (cli, "--criterion", arg, aj_relax_criterion_names);
+      return 1;
+    case AJ_OPT_MAX_TIME:
+      cli->relax.max_time = aj_cli_positive (cli, "--max-time", arg);
       return 1;
     case ':':
       aj_cli_usage_error (cli, "option '%s' needs a value", argv[optind - 1]);
@@ -322,6 +333,19 @@ aj_cli_help_sim (FILE *out)
 "      --steady-tol X   period-to-period convergence, relative to the\n"
 "                       motion's peak-to-peak (1e-9)\n"
 "      --harmonics K    harmonics measured, 1..64 (8)\n",
+         out);
+}
+
+void
+aj_cli_help_relax (FILE *out)
+{
+  fputs (
+"Relaxation (release from theta* + theta_dev with no drive; the muscles are\n"
+"off, mu_j = 0, unless --mu-j is given):\n"
+"      --theta-dev DEG  initial deviation, non-zero; negative flexes (30)\n"
+"      --criterion first|settle   first time |theta - theta*| <= |theta_dev|/e,\n"
+"                       or the last time it is above (first)\n"
+"      --max-time T     give up after T units of time (1e5)\n",
          out);
 }
 

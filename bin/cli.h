@@ -16,7 +16,8 @@ enum
   AJ_OPT_HELP = 256, AJ_OPT_VERSION, AJ_OPT_CSV, AJ_OPT_QUIET, AJ_OPT_STRICT,
   AJ_OPT_ETA_EFF, AJ_OPT_GEOMETRY, AJ_OPT_GATING, AJ_OPT_GRAVITY, AJ_OPT_DRIVE,
   AJ_OPT_STEPPER, AJ_OPT_RTOL, AJ_OPT_ATOL, AJ_OPT_MAX_PERIODS,
-  AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS,
+  AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS, AJ_OPT_THETA_DEV, AJ_OPT_CRITERION,
+  AJ_OPT_MAX_TIME,
   AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
   AJ_CLI_TOOL = 512
 };
@@ -66,6 +67,15 @@ enum
   { "steady-tol", required_argument, NULL, AJ_OPT_STEADY_TOL }, \
   { "harmonics", required_argument, NULL, AJ_OPT_HARMONICS }
 
+/* Tools that relax the joint (aj-relax, aj-map) take these. */
+#define AJ_CLI_RELAX_LONGOPTS \
+  { "theta-dev", required_argument, NULL, AJ_OPT_THETA_DEV }, \
+  { "criterion", required_argument, NULL, AJ_OPT_CRITERION }, \
+  { "max-time", required_argument, NULL, AJ_OPT_MAX_TIME }
+
+/* Radians to degrees, for the columns ending in _deg. */
+#define AJ_CLI_DEG (180 / 3.14159265358979323846)
+
 /* getopt_long's short options; a leading ':' lets us word the errors. */
 #define AJ_CLI_SHORTOPTS ":o:"
 
@@ -86,6 +96,7 @@ struct aj_cli
   unsigned long max_periods; /* steady-state settings, applied by */
   double steady_tol;         /* aj_cli_steady_options */
   size_t harmonics;
+  aj_relax_options relax;    /* --theta-dev, --criterion, --max-time */
 };
 
 /* Defaults, GSL's aborting error handler off. */
@@ -104,8 +115,9 @@ void aj_cli_ready (struct aj_cli *cli, int argc, char **argv);
    --max-periods, --steady-tol, --harmonics. */
 void aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
                             aj_steady_options *o);
-/* Print the simulation part of --help. */
+/* Print the simulation part of --help, and the relaxation part. */
 void aj_cli_help_sim (FILE *out);
+void aj_cli_help_relax (FILE *out);
 /* Progress on stderr when it is a terminal and --quiet is not given:
    "PROG: DONE/TOTAL", erased when DONE == TOTAL. */
 void aj_cli_progress (struct aj_cli *cli, size_t done, size_t total);
