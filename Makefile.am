@@ -40,7 +40,7 @@ tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
-	tests/t-relax tests/t-map
+	tests/t-relax tests/t-map tests/t-shooting
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -52,6 +52,7 @@ tests_t_simulate_LDADD = $(TEST_LDADD)
 tests_t_steady_LDADD = $(TEST_LDADD)
 tests_t_relax_LDADD = $(TEST_LDADD)
 tests_t_map_LDADD = $(TEST_LDADD)
+tests_t_shooting_LDADD = $(TEST_LDADD)
 examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \

@@ -31,12 +31,14 @@ usage (int status)
           "                       N points, log-spaced (default) or lin; a log axis\n"
           "                       needs MIN > 0\n"
           "      --metric LIST    comma list of p2p bias amp1 phase1 thd ext fl\n"
-          "                       nl_ratio relax lin_p2p rho regime (p2p); columns\n"
-          "                       p2p_deg bias_deg amp1_deg phase1_deg thd ext_deg\n"
-          "                       fl_deg nl_ratio relax lin_p2p_deg rho_db regime\n"
+          "                       nl_ratio relax lin_p2p rho regime floquet (p2p);\n"
+          "                       columns p2p_deg bias_deg amp1_deg phase1_deg thd\n"
+          "                       ext_deg fl_deg nl_ratio relax lin_p2p_deg rho_db\n"
+          "                       regime floquet\n"
           "      --threads N      threads, 0 for all cores (0)\n"
           "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
           "unless --mu-j is given or mu_j is an axis).\n\n", cli.prog);
+  aj_cli_help_steady (stdout);
   aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
   aj_cli_help_common (stdout);
@@ -64,7 +66,7 @@ parse_metrics (const char *arg, aj_map_spec *m)
       int k = aj_name_lookup (aj_metric_names, tok);
       if (k < 0)
         aj_cli_usage_error (&cli, "--metric: unknown metric '%s' (expected p2p bias amp1 "
-                            "phase1 thd ext fl nl_ratio relax lin_p2p rho regime)", tok);
+                            "phase1 thd ext fl nl_ratio relax lin_p2p rho regime floquet)", tok);
       for (size_t j = 0; j < m->nmetrics; j++)
         if (m->metrics[j] == (aj_metric) k)
           aj_cli_usage_error (&cli, "--metric: '%s' is listed twice", tok);
@@ -139,7 +141,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
     { "x", required_argument, NULL, OPT_X },
     { "y", required_argument, NULL, OPT_Y },
     { "metric", required_argument, NULL, OPT_METRIC },
@@ -185,6 +187,7 @@ main (int argc, char **argv)
   m.steady.max_periods = cli.max_periods;
   m.steady.tol = cli.steady_tol;
   m.steady.nharm = cli.harmonics;
+  m.steady.method = cli.method;
   m.relax_passive = !cli.mu_j_given && strcmp (aj_axis_names[m.x.param], "mu_j") != 0
                     && strcmp (aj_axis_names[m.y.param], "mu_j") != 0;
 

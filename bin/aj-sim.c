@@ -30,6 +30,7 @@ usage (int status)
           "      --omega0 DEG     initial angular velocity, degrees per unit time (0)\n"
           "      --steady         first reach the periodic steady state (as aj-sweep)\n"
           "                       and print from there\n\n", cli.prog);
+  aj_cli_help_steady (stdout);
   aj_cli_help_sim (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
@@ -39,7 +40,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
     { "periods", required_argument, NULL, OPT_PERIODS },
     { "samples-per-period", required_argument, NULL, OPT_SAMPLES },
     { "theta0", required_argument, NULL, OPT_THETA0 },

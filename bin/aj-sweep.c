@@ -24,29 +24,33 @@ usage (int status)
           "it beside the linear prediction for the same drive:\n"
           "  freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd\n"
           "  lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg\n"
-          "  lin_dc_deg amp2_deg lin_amp2_deg periods spins\n"
+          "  lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet\n"
           "Frequencies are in cycles per unit time; phases are relative to\n"
           "sin(2 pi f t + phase), continuous along the sweep; amp1_err is\n"
           "amp1/lin_amp1 - 1; dc_deg is the mean of theta - theta*; periods counts\n"
           "those integrated to reach the steady state; spins is 1 for an orbit\n"
-          "through full turns.  A failed point is a row of nan, reported on stderr.\n\n"
+          "through full turns; floquet is the largest Floquet multiplier modulus.\n"
+          "Each point starts on the linear prediction's orbit.  A failed point is\n"
+          "a row of nan, reported on stderr; an unstable orbit (floquet > 1) is\n"
+          "not the attractor: its measurement columns are nan too.\n\n"
           "Sweep:\n"
           "      --fmin F         lowest frequency (0.01)\n"
           "      --fmax F         highest frequency (100)\n"
           "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
           cli.prog);
+  aj_cli_help_steady (stdout);
   aj_cli_help_sim (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
 
-#define NCOLS 19
+#define NCOLS 20
 
 int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },
@@ -74,6 +78,7 @@ main (int argc, char **argv)
   aj_params p = cli.p;
   aj_steady_options so;
   aj_cli_steady_options (&cli, &p, &so);
+  so.floquet = 1;
   aj_response *r = aj_response_alloc (4096);
   aj_sim *sim = aj_sim_alloc (&p, &cli.sim);
   aj_steady_ws *ws = aj_steady_ws_alloc (so.samples);
@@ -89,7 +94,7 @@ main (int argc, char **argv)
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
   aj_cli_columns (&cli, "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
                         "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg "
-                        "lin_dc_deg amp2_deg lin_amp2_deg periods spins");
+                        "lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet");
   double phase_prev = NAN, lin_phase_prev = NAN;
   int failed = 0;
   for (long i = 0; i < points; i++)
@@ -98,17 +103,22 @@ main (int argc, char **argv)
       double row[NCOLS];
       aj_response_point lp;
       aj_steady st;
-      double y0[AJ_DIM] = { theta_star, 0 };
+      double y0[AJ_DIM];
       aj_cli_progress (&cli, (size_t) i, (size_t) points);
       p.freq = f;
       so.freq = f;
       status = aj_response_eval (r, f, so.nharm, lin_h, &lp);
+      /* Start on the linear orbit: only the nonlinear transient is left. */
+      if (!status)
+        status = aj_response_orbit_start (r, f, y0);
       if (!status)
         status = aj_sim_set_params (sim, &p);
       if (!status)
         status = aj_sim_reset (sim, 0, y0);
       if (!status)
         status = aj_steady_state (sim, ws, &so, &st);
+      if (!status && st.unstable)
+        status = AJ_EUNSTABLE;
       if (status)
         {
           fprintf (stderr, "%s: f = %g: %s\n", cli.prog, f, aj_strerror (status));
@@ -116,6 +126,8 @@ main (int argc, char **argv)
           for (int k = 0; k < NCOLS; k++)
             row[k] = NAN;
           row[0] = f;
+          if (status == AJ_EUNSTABLE)
+            row[NCOLS - 1] = st.floquet_max;
         }
       else
         {
@@ -132,7 +144,7 @@ main (int argc, char **argv)
             lp.regime, lin_amp1 > 0 ? st.h[1].amp / lin_amp1 - 1 : NAN,
             (st.mean - theta_star) * DEG, lp.mean * DEG,
             so.nharm >= 2 ? st.h[2].amp * DEG : NAN, so.nharm >= 2 ? lin_h[2].amp * DEG : NAN,
-            (double) st.periods, st.spins
+            (double) st.periods, st.spins, st.floquet_max
           };
           for (int k = 0; k < NCOLS; k++)
             row[k] = v[k];

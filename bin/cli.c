@@ -46,6 +46,8 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
   cli->steady_tol = defaults.tol;
   cli->harmonics = defaults.nharm;
   aj_relax_options_default (&cli->relax);
+  cli->method = defaults.method;
+  cli->accuracy = 1e-4 / AJ_CLI_DEG;
   gsl_set_error_handler_off ();
   opterr = 0;                   /* we word getopt's errors ourselves */
 }
@@ -223,11 +225,19 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
       cli->sim.rtol = aj_cli_double (cli, "--rtol", arg);
       if (!(cli->sim.rtol > 0 && cli->sim.rtol < 1))
         bad_value (cli, "--rtol", arg, "a number in (0, 1)");
+      cli->rtol_given = 1;
       return 1;
     case AJ_OPT_ATOL:
       cli->sim.atol = aj_cli_double (cli, "--atol", arg);
       if (!(cli->sim.atol >= 0))
         bad_value (cli, "--atol", arg, "a finite number >= 0");
+      cli->atol_given = 1;
+      return 1;
+    case AJ_OPT_ACCURACY:
+      cli->accuracy = aj_cli_positive (cli, "--accuracy", arg) / AJ_CLI_DEG;
+      return 1;
+    case AJ_OPT_METHOD:
+      cli->method = aj_cli_choice (cli, "--method", arg, aj_steady_method_names);
       return 1;
     case AJ_OPT_MAX_PERIODS:
       cli->max_periods = aj_cli_count (cli, "--max-periods", arg, 1, 100000000);
@@ -278,6 +288,12 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
                             "both muscle ratios from mu_m)", cli->eta_option);
       aj_params_set_eta_eff (&cli->p, cli->eta_eff);
     }
+  /* The accuracy asked for on p2p sets the per-step tolerances: measured
+     p2p errors stay well below rtol in degrees (see the benchmark). */
+  if (!cli->rtol_given)
+    cli->sim.rtol = fmin (1e-3, cli->accuracy * AJ_CLI_DEG / 10);
+  if (!cli->atol_given)
+    cli->sim.atol = cli->sim.rtol * 1e-3;
   if (aj_params_check (&cli->p, &bad) != AJ_OK)
     {
       if (strcmp (bad, "stop_db") == 0)
@@ -317,6 +333,7 @@ aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
   o->max_periods = cli->max_periods;
   o->tol = cli->steady_tol;
   o->nharm = cli->harmonics;
+  o->method = cli->method;
 }
 
 void
@@ -327,12 +344,26 @@ aj_cli_help_sim (FILE *out)
 "      --stepper NAME   rk8pd (default), rkf45, rkck, rk4, rk2, rk4imp, rk2imp,\n"
 "                       rk1imp, bsimp, msadams, msbdf (implicit ones use the\n"
 "                       analytic Jacobian)\n"
-"      --rtol X         relative tolerance per step, in (0, 1) (1e-10)\n"
-"      --atol X         absolute tolerance per step, >= 0 (1e-12)\n"
+"      --accuracy DEG   accuracy wanted on p2p, degrees (1e-4): sets --rtol\n"
+"                       to DEG/10 (at most 1e-3) and --atol to rtol/1000\n"
+"      --rtol X         relative tolerance per step, in (0, 1) (from --accuracy)\n"
+"      --atol X         absolute tolerance per step, >= 0 (from --accuracy)\n"
 "      --max-periods N  periods allowed to reach the steady state (20000)\n"
 "      --steady-tol X   period-to-period convergence, relative to the\n"
 "                       motion's peak-to-peak (1e-9)\n"
 "      --harmonics K    harmonics measured, 1..64 (8)\n",
+         out);
+}
+
+void
+aj_cli_help_steady (FILE *out)
+{
+  fputs (
+"Steady state:\n"
+"      --method auto|integrate|shooting   integrate period after period, or\n"
+"                       Newton on the period map with the monodromy matrix;\n"
+"                       auto integrates two periods and shoots when their\n"
+"                       contraction is slow (auto)\n",
          out);
 }
 
@@ -413,8 +444,9 @@ aj_cli_header (struct aj_cli *cli)
     fprintf (cli->out, "# eta_eff = %.17g\n", cli->eta_eff);
   if (cli->simulates)
     fprintf (cli->out, "# stepper = %s\n# rtol = %g\n# atol = %g\n# max_periods = %lu\n"
-             "# steady_tol = %g\n# harmonics = %zu\n", aj_stepper_names[cli->sim.stepper],
-             cli->sim.rtol, cli->sim.atol, cli->max_periods, cli->steady_tol, cli->harmonics);
+             "# steady_tol = %g\n# harmonics = %zu\n# method = %s\n",
+             aj_stepper_names[cli->sim.stepper], cli->sim.rtol, cli->sim.atol,
+             cli->max_periods, cli->steady_tol, cli->harmonics, aj_steady_method_names[cli->method]);
 }
 
 void

@@ -17,7 +17,7 @@ enum
   AJ_OPT_ETA_EFF, AJ_OPT_GEOMETRY, AJ_OPT_GATING, AJ_OPT_GRAVITY, AJ_OPT_DRIVE,
   AJ_OPT_STEPPER, AJ_OPT_RTOL, AJ_OPT_ATOL, AJ_OPT_MAX_PERIODS,
   AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS, AJ_OPT_THETA_DEV, AJ_OPT_CRITERION,
-  AJ_OPT_MAX_TIME,
+  AJ_OPT_MAX_TIME, AJ_OPT_METHOD, AJ_OPT_ACCURACY,
   AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
   AJ_CLI_TOOL = 512
 };
@@ -65,7 +65,12 @@ enum
   { "atol", required_argument, NULL, AJ_OPT_ATOL }, \
   { "max-periods", required_argument, NULL, AJ_OPT_MAX_PERIODS }, \
   { "steady-tol", required_argument, NULL, AJ_OPT_STEADY_TOL }, \
-  { "harmonics", required_argument, NULL, AJ_OPT_HARMONICS }
+  { "harmonics", required_argument, NULL, AJ_OPT_HARMONICS }, \
+  { "accuracy", required_argument, NULL, AJ_OPT_ACCURACY }
+
+/* Tools that find periodic steady states (aj-sweep, aj-map) take these. */
+#define AJ_CLI_STEADY_LONGOPTS \
+  { "method", required_argument, NULL, AJ_OPT_METHOD }
 
 /* Tools that relax the joint (aj-relax, aj-map) take these. */
 #define AJ_CLI_RELAX_LONGOPTS \
@@ -96,6 +101,9 @@ struct aj_cli
   unsigned long max_periods; /* steady-state settings, applied by */
   double steady_tol;         /* aj_cli_steady_options */
   size_t harmonics;
+  aj_steady_method method;   /* --method */
+  double accuracy;           /* --accuracy, rad: sets rtol and atol unless given */
+  int rtol_given, atol_given;
   aj_relax_options relax;    /* --theta-dev, --criterion, --max-time */
 };
 
@@ -117,6 +125,7 @@ void aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
                             aj_steady_options *o);
 /* Print the simulation part of --help, and the relaxation part. */
 void aj_cli_help_sim (FILE *out);
+void aj_cli_help_steady (FILE *out);
 void aj_cli_help_relax (FILE *out);
 /* Progress on stderr when it is a terminal and --quiet is not given:
    "PROG: DONE/TOTAL", erased when DONE == TOTAL. */

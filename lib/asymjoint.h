@@ -36,6 +36,7 @@ enum
   AJ_ETIMECAP,    /* the simulated-time cap was reached */
   AJ_ESPIN,       /* no steady state: the joint spins through full turns */
   AJ_ENORELAX,    /* the joint never relaxed within the time cap */
+  AJ_EUNSTABLE,   /* the periodic orbit found is unstable, not the attractor */
   AJ_ELAST
 };
 
@@ -270,6 +271,12 @@ typedef struct
 int aj_response_eval (aj_response *r, double freq, size_t nharm,
                       aj_harmonic h[], aj_response_point *pt);
 
+/* The state (theta, omega) at t = 0 on the linear prediction's periodic
+   orbit at FREQ, all harmonics included: a start for the nonlinear
+   steady state from which only the nonlinear part of the transient must
+   decay. */
+int aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM]);
+
 /* P_rigid (rad): the linear p2p of the rigid reference (eta_p = gamma = 0,
    its own equilibrium, w -> 0).  0 when that reference has no gain. */
 double aj_response_rigid_p2p (const aj_response *r);
@@ -379,6 +386,14 @@ void aj_sim_stats_get (const aj_sim *s, aj_sim_stats *st);
 
 #define AJ_MAX_HARMONICS 64
 
+/* How the periodic orbit is found: by integrating period after period, by
+   shooting (Newton on the period map P(y0) = y0 with the monodromy matrix
+   from the variational equations; a damped step, and plain integration
+   when Newton fails), or automatically: integrate two periods and shoot
+   when the contraction they show would need more. */
+typedef enum { AJ_STEADY_AUTO, AJ_STEADY_INTEGRATE, AJ_STEADY_SHOOTING } aj_steady_method;
+extern const char *const aj_steady_method_names[];   /* "auto", "integrate", "shooting" */
+
 typedef struct
 {
   double freq;              /* drive frequency, cycles per unit time */
@@ -393,6 +408,9 @@ typedef struct
   unsigned long max_periods;/* periods integrated before giving up (20000) */
   size_t samples;           /* samples per measured period for FFTW (256) */
   size_t nharm;             /* harmonics 1..nharm measured (8) */
+  aj_steady_method method;  /* AJ_STEADY_AUTO */
+  int floquet;              /* compute the Floquet multipliers even when
+                               integrating (shooting always has them) */
 } aj_steady_options;
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */
@@ -412,6 +430,12 @@ typedef struct
   int spins;                /* 1 when the orbit spins (p2p >= 2 pi or drifts by turns) */
   double y0[AJ_DIM];        /* state at the start of the measured period */
   double t0;                /* its time */
+  int shot;                 /* 1 when shooting found the orbit */
+  unsigned newton;          /* Newton iterations taken */
+  gsl_complex floquet[2];   /* Floquet multipliers (eigenvalues of the
+                               monodromy matrix), when computed */
+  double floquet_max;       /* the largest modulus, NaN when not computed */
+  int unstable;             /* floquet_max > 1: the orbit is not the attractor */
 } aj_steady;
 
 typedef struct aj_steady_ws aj_steady_ws;
@@ -477,11 +501,14 @@ typedef enum
 {
   AJ_METRIC_P2P, AJ_METRIC_BIAS, AJ_METRIC_AMP1, AJ_METRIC_PHASE1, AJ_METRIC_THD,
   AJ_METRIC_EXT, AJ_METRIC_FL, AJ_METRIC_NL_RATIO, AJ_METRIC_RELAX,
-  AJ_METRIC_LIN_P2P, AJ_METRIC_RHO, AJ_METRIC_REGIME, AJ_NMETRICS
+  AJ_METRIC_LIN_P2P, AJ_METRIC_RHO, AJ_METRIC_REGIME, AJ_METRIC_FLOQUET, AJ_NMETRICS
 } aj_metric;
 /* "p2p", "bias", "amp1", "phase1", "thd", "ext", "fl", "nl_ratio", "relax",
-   "lin_p2p", "rho", "regime", NULL; and the output column names with units
-   ("p2p_deg", ..., "rho_db", "regime").  Angle metrics are in radians in
+   "lin_p2p", "rho", "regime", "floquet", NULL; and the output column names
+   with units ("p2p_deg", ..., "rho_db", "regime", "floquet").  floquet is
+   the largest Floquet multiplier modulus of the orbit; a point whose orbit
+   is unstable (floquet > 1) has every other steady-state metric NaN and
+   the status AJ_EUNSTABLE.  Angle metrics are in radians in
    the library and degrees in the columns: aj_metric_is_angle. */
 extern const char *const aj_metric_names[];
 extern const char *const aj_metric_columns[];

@@ -11,9 +11,10 @@
 #include "internal.h"
 
 const char *const aj_metric_names[] = { "p2p", "bias", "amp1", "phase1", "thd", "ext",
-  "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", NULL };
+  "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", "floquet", NULL };
 const char *const aj_metric_columns[] = { "p2p_deg", "bias_deg", "amp1_deg", "phase1_deg",
-  "thd", "ext_deg", "fl_deg", "nl_ratio", "relax", "lin_p2p_deg", "rho_db", "regime", NULL };
+  "thd", "ext_deg", "fl_deg", "nl_ratio", "relax", "lin_p2p_deg", "rho_db", "regime",
+  "floquet", NULL };
 const char *const aj_axis_names[] = { "eta_a", "eta_fl", "eta_ext", "eta_eff", "eta_p",
   "mu_j", "mu_m", "gamma", "inertia", "lmin", "freq", "amplitude", NULL };
 enum { AXIS_ETA_EFF = 3 };
@@ -219,7 +220,8 @@ static int
 eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
 {
   double v[AJ_NMETRICS];
-  int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO);
+  int want_floquet = wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_FLOQUET);
+  int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO) || want_floquet;
   int need_lin = need_nl || wants (m, AJ_METRIC_NL_RATIO, AJ_METRIC_NL_RATIO)
                  || wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME);
   int status;
@@ -239,11 +241,22 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
     {
       aj_steady_options so = m->steady;
       aj_steady st;
-      double y0[AJ_DIM] = { aj_response_linear (w->resp)->theta_star, 0 };
+      double y0[AJ_DIM];
       so.freq = p->freq, so.phase = p->phase, so.reference = p->theta_rest;
-      if ((status = aj_sim_set_params (w->sim, p)) || (status = aj_sim_reset (w->sim, 0, y0))
+      so.floquet = so.floquet || want_floquet;
+      /* Start on the linear orbit: only the nonlinear transient is left. */
+      if ((status = aj_response_orbit_start (w->resp, p->freq, y0))
+          || (status = aj_sim_set_params (w->sim, p)) || (status = aj_sim_reset (w->sim, 0, y0))
           || (status = aj_steady_state (w->sim, w->steady, &so, &st)))
         return status;
+      v[AJ_METRIC_FLOQUET] = st.floquet_max;
+      if (st.unstable)
+        {
+          /* Not the attractor: only the multiplier is reported. */
+          for (size_t k = 0; k < m->nmetrics; k++)
+            out[k] = m->metrics[k] == AJ_METRIC_FLOQUET ? st.floquet_max : NAN;
+          AJ_FAIL (AJ_EUNSTABLE);
+        }
       v[AJ_METRIC_P2P] = st.p2p;
       v[AJ_METRIC_BIAS] = st.bias;
       v[AJ_METRIC_AMP1] = st.h[1].amp;
@@ -401,7 +414,7 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
         double *out = g.values + slot * m->nmetrics;
         if (!st)
           st = eval_point (&w, m, &p, out);
-        if (st)
+        if (st && st != AJ_EUNSTABLE)
           for (size_t k = 0; k < m->nmetrics; k++)
             out[k] = NAN;
         g.status[slot] = st;

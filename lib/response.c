@@ -269,3 +269,26 @@ aj_summary_eval (aj_response *r, const aj_params *p, aj_summary *s)
   s->p_rigid = aj_response_rigid_p2p (r);
   return aj_response_eval (r, p->freq, 0, NULL, &s->at);
 }
+
+int
+aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM])
+{
+  if (!r->ready)
+    AJ_FAIL (GSL_EINVAL);
+  if (!(isfinite (freq) && freq > 0))
+    AJ_FAIL (GSL_EDOM);
+  /* theta(tau) = Re sum X_k e^{i k tau} at tau = phase (t = 0), and its
+     time derivative, w Re sum i k X_k e^{i k tau}. */
+  double w = AJ_TWO_PI * freq, tau = r->p.phase, theta = 0, omega = 0;
+  for (size_t k = 0; k < r->n / 2; k++)
+    {
+      gsl_complex y = theta_dft (r, k, w);
+      gsl_complex x = coefficient (GSL_REAL (y), GSL_IMAG (y), k, r->n);
+      double c = cos ((double) k * tau), s = sin ((double) k * tau);
+      theta += GSL_REAL (x) * c - GSL_IMAG (x) * s;
+      omega += (double) k * w * (-GSL_REAL (x) * s - GSL_IMAG (x) * c);
+    }
+  y0[0] = r->lin.theta_star + theta * r->scale;
+  y0[1] = omega * r->scale;
+  return AJ_OK;
+}

@@ -5,6 +5,18 @@
 
 /* The model's parameters when S integrates the model, else NULL. */
 const aj_params *aj__sim_params (const aj_sim *s);
+/* aj_sim_reset without clearing the work counters (a restart inside one
+   computation). */
+int aj__sim_restart (aj_sim *s, double t0, const double y0[AJ_DIM]);
+/* The relative tolerance per step. */
+double aj__sim_rtol (const aj_sim *s);
 /* Override the largest step (0: back to the default cap). */
 void aj__sim_set_hmax (aj_sim *s, double hmax);
+/* The period map and its derivative: integrate the state and the
+   variational equations (using the analytic Jacobian) from (t0, y0) over
+   T, giving y(t0 + T) and the monodromy matrix M (row-major 2 x 2), and
+   the range of theta at the step ends.  The simulation's own state is not
+   touched. */
+int aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM],
+                        double yT[AJ_DIM], double m[4], double *lo, double *hi);
 #endif

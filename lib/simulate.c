@@ -2,6 +2,7 @@
    (never shrunk to an output grid), dense output by quintic Hermite
    interpolation, exact evaluation inside a step, caps on steps and time. */
 #include <config.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -83,10 +84,17 @@ struct aj_sim
   gsl_odeiv2_system sys;        /* the same, counting evaluations */
   gsl_odeiv2_driver *driver;    /* owns the stepper, control and evolve */
   gsl_odeiv2_step *aux;         /* a one-step stepper for exact values */
+  gsl_odeiv2_system var;        /* state + variational equations, 6-D */
+  gsl_odeiv2_driver *var_driver;  /* made on first use */
   aj_sim_options o;
   double hmax;
+  /* Phases (rad, in [0, 2 pi)) where an activation crosses 0 or 1: the
+     right-hand side has a kink there, so steps end on them. */
+  double kinks[8];
+  int nkinks;
   double t, t_reset, h;
   double y[AJ_DIM], dy[AJ_DIM], ddy[AJ_DIM];   /* y[0] is theta - offset */
+  int have_derivs;                             /* dy, ddy are those of y */
   aj_sim_stats stats;
 };
 
@@ -125,6 +133,62 @@ derivatives (aj_sim *s, double t, const double y[], double dy[], double ddy[])
         ddy[i] += jac[i * AJ_DIM + j] * dy[j];
     }
   return GSL_SUCCESS;
+}
+
+/* The drive phases where sigma(A_i) has a kink: A_i = alpha + beta sin tau
+   crosses 0 or 1. */
+static void
+find_kinks (aj_sim *s)
+{
+  s->nkinks = 0;
+  if (!s->is_model || s->p.drive == AJ_DRIVE_NONE || s->p.amplitude == 0)
+    return;
+  for (int i = 0; i < 2; i++)
+    {
+      double A0[2], A1[2];
+      aj_params q = s->p;
+      q.phase = 0;
+      /* alpha = A at s = 0 (tau = 0), beta = A(s = 1) - alpha (tau = pi/2). */
+      aj_drive_activation (&q, 0, A0);
+      aj_drive_activation (&q, 0.25 / q.freq, A1);
+      double alpha = A0[i], beta = A1[i] - A0[i];
+      if (beta == 0)
+        continue;
+      for (int level = 0; level <= 1; level++)
+        {
+          double v = (level - alpha) / beta;
+          if (!(fabs (v) < 1))
+            continue;
+          double a = asin (v), phases[2] = { a, AJ_PI - a };
+          for (int k = 0; k < 2; k++)
+            {
+              double ph = fmod (phases[k] + 2 * AJ_TWO_PI, AJ_TWO_PI);
+              int dup = 0;
+              for (int j = 0; j < s->nkinks; j++)
+                dup |= fabs (s->kinks[j] - ph) < 1e-12;
+              if (!dup && s->nkinks < 8)
+                s->kinks[s->nkinks++] = ph;
+            }
+        }
+    }
+}
+
+/* The first kink time after t (or INFINITY). */
+static double
+next_kink (const aj_sim *s, double t)
+{
+  double w = AJ_TWO_PI * s->p.freq, tau = w * t + s->p.phase, best = INFINITY;
+  for (int j = 0; j < s->nkinks; j++)
+    {
+      double d = fmod (s->kinks[j] - tau, AJ_TWO_PI);
+      if (d < 0)
+        d += AJ_TWO_PI;
+      double tk = t + d / w;
+      if (tk <= t * (1 + 4 * DBL_EPSILON) + 4 * DBL_MIN)   /* on the kink now */
+        tk += AJ_TWO_PI / w;
+      best = fmin (best, tk);
+    }
+  return best;
 }
 
 /* The largest step: the user's, else a 32nd of the drive period. */
@@ -192,6 +256,7 @@ aj_sim_alloc (const aj_params *p, const aj_sim_options *o)
   s->is_model = 1;
   s->offset = p->theta_rest;
   s->user.params = &s->p;
+  find_kinks (s);
   return finish_alloc (s);
 }
 
@@ -211,6 +276,8 @@ aj_sim_free (aj_sim *s)
     gsl_odeiv2_driver_free (s->driver);
   if (s->aux)
     gsl_odeiv2_step_free (s->aux);
+  if (s->var_driver)
+    gsl_odeiv2_driver_free (s->var_driver);
   free (s);
 }
 
@@ -225,6 +292,7 @@ aj_sim_set_params (aj_sim *s, const aj_params *p)
   s->p = *p;
   s->offset = p->theta_rest;
   s->hmax = step_cap (s);
+  find_kinks (s);
   return AJ_OK;
 }
 
@@ -243,6 +311,7 @@ aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM])
   s->h = s->o.h0 > 0 ? s->o.h0 : isfinite (s->hmax) ? s->hmax / 100 : 1e-3;
   if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy)) != GSL_SUCCESS)
     AJ_FAIL (status);
+  s->have_derivs = 1;
   return AJ_OK;
 }
 
@@ -308,32 +377,54 @@ aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data)
     AJ_FAIL (GSL_EDOM);
   if (t_end - s->t_reset > s->o.max_time)
     AJ_FAIL (AJ_ETIMECAP);
+  /* Without an observer no dense output is needed: no step cap and no
+     derivatives at the step ends. */
+  double hmax = obs != NULL ? s->hmax : (s->o.hmax > 0 ? s->o.hmax : INFINITY);
+  double kink = next_kink (s, s->t);
+  if (obs != NULL && !s->have_derivs)
+    {
+      int status = derivatives (s, s->t, s->y, s->dy, s->ddy);
+      if (status != GSL_SUCCESS)
+        AJ_FAIL (status);
+      s->have_derivs = 1;
+    }
   while (s->t < t_end)
     {
       if (s->stats.steps >= s->o.max_steps)
         AJ_FAIL (GSL_EMAXITER);
       aj_sim_segment seg;
-      seg.t0 = s->t;
-      aj_sim_state (s, seg.y0);
-      memcpy (seg.dy0, s->dy, sizeof seg.dy0);
-      memcpy (seg.ddy0, s->ddy, sizeof seg.ddy0);
-      if (s->h > s->hmax)
-        s->h = s->hmax;
-      int status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->sys, &s->t, t_end,
+      if (obs != NULL)
+        {
+          seg.t0 = s->t;
+          aj_sim_state (s, seg.y0);
+          memcpy (seg.dy0, s->dy, sizeof seg.dy0);
+          memcpy (seg.ddy0, s->ddy, sizeof seg.ddy0);
+        }
+      if (s->h > hmax)
+        s->h = hmax;
+      double target = fmin (t_end, kink);
+      int status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->sys, &s->t, target,
                                             &s->h, s->y);
       if (status != GSL_SUCCESS)
         AJ_FAIL (status);
       if (!(isfinite (s->y[0]) && isfinite (s->y[1])))
         AJ_FAIL (GSL_EBADFUNC);
       s->stats.steps++;
-      if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy)) != GSL_SUCCESS)
-        AJ_FAIL (status);
-      seg.t1 = s->t;
-      aj_sim_state (s, seg.y1);
-      memcpy (seg.dy1, s->dy, sizeof seg.dy1);
-      memcpy (seg.ddy1, s->ddy, sizeof seg.ddy1);
-      if (obs != NULL && (status = obs (s, &seg, data)) != 0)
-        return status;
+      if (s->t >= kink)
+        kink = next_kink (s, s->t);
+      s->have_derivs = 0;
+      if (obs != NULL)
+        {
+          if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy)) != GSL_SUCCESS)
+            AJ_FAIL (status);
+          s->have_derivs = 1;
+          seg.t1 = s->t;
+          aj_sim_state (s, seg.y1);
+          memcpy (seg.dy1, s->dy, sizeof seg.dy1);
+          memcpy (seg.ddy1, s->ddy, sizeof seg.ddy1);
+          if ((status = obs (s, &seg, data)) != 0)
+            return status;
+        }
     }
   return AJ_OK;
 }
@@ -383,4 +474,105 @@ void
 aj__sim_set_hmax (aj_sim *s, double hmax)
 {
   s->hmax = hmax > 0 ? hmax : step_cap (s);
+}
+
+double
+aj__sim_rtol (const aj_sim *s)
+{
+  return s->o.rtol;
+}
+
+/* z = (x, omega, M00, M01, M10, M11): y' = f, M' = A(t, y) M. */
+static int
+variational_rhs (double t, const double z[], double dz[], void *data)
+{
+  aj_sim *s = data;
+  double jac[4], dfdt[2];
+  int status = counted_rhs (t, z, dz, s);
+  if (status == GSL_SUCCESS)
+    status = counted_jac (t, z, jac, dfdt, s);
+  if (status != GSL_SUCCESS)
+    return status;
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++)
+      dz[2 + 2 * i + j] = jac[2 * i] * z[2 + j] + jac[2 * i + 1] * z[4 + j];
+  return GSL_SUCCESS;
+}
+
+/* For the implicit steppers: exact in M, with the y-dependence of A (second
+   derivatives of the model) left out; that only slows their Newton loop. */
+static int
+variational_jac (double t, const double z[], double *dfdz, double dfdt[], void *data)
+{
+  aj_sim *s = data;
+  double jac[4], jdt[2];
+  int status = counted_jac (t, z, jac, jdt, s);
+  if (status != GSL_SUCCESS)
+    return status;
+  memset (dfdz, 0, 36 * sizeof *dfdz);
+  /* y block */
+  dfdz[0 * 6 + 0] = jac[0], dfdz[0 * 6 + 1] = jac[1];
+  dfdz[1 * 6 + 0] = jac[2], dfdz[1 * 6 + 1] = jac[3];
+  /* M rows: dM_ij/dt = A_i0 M_0j + A_i1 M_1j; z index of M_ij is 2 + 2i + j */
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++)
+      for (int k = 0; k < 2; k++)
+        dfdz[(2 + 2 * i + j) * 6 + (2 + 2 * k + j)] = jac[2 * i + k];
+  dfdt[0] = jdt[0], dfdt[1] = jdt[1];
+  for (int k = 2; k < 6; k++)
+    dfdt[k] = 0;
+  return GSL_SUCCESS;
+}
+
+int
+aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM],
+                    double yT[AJ_DIM], double m[4], double *lo, double *hi)
+{
+  if (s->var_driver == NULL)
+    {
+      s->var = (gsl_odeiv2_system) { variational_rhs, variational_jac, 6, s };
+      s->var_driver = gsl_odeiv2_driver_alloc_y_new (&s->var, stepper_type (s->o.stepper),
+                                                     period / 100, s->o.atol, s->o.rtol);
+      if (s->var_driver == NULL)
+        AJ_FAIL (GSL_ENOMEM);
+    }
+  gsl_odeiv2_driver *d = s->var_driver;
+  int status = gsl_odeiv2_driver_reset (d);
+  if (status)
+    AJ_FAIL (status);
+  double z[6] = { y0[0] - s->offset, y0[1], 1, 0, 0, 1 };
+  double t = t0, t_end = t0 + period, h = period / 100;
+  double kink = next_kink (s, t);
+  *lo = *hi = y0[0];
+  while (t < t_end)
+    {
+      if (s->stats.steps >= s->o.max_steps)
+        AJ_FAIL (GSL_EMAXITER);
+      status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->var, &t, fmin (t_end, kink), &h, z);
+      if (status != GSL_SUCCESS)
+        AJ_FAIL (status);
+      if (!(isfinite (z[0]) && isfinite (z[1])))
+        AJ_FAIL (GSL_EBADFUNC);
+      s->stats.steps++;
+      if (t >= kink)
+        kink = next_kink (s, t);
+      *lo = fmin (*lo, z[0] + s->offset);
+      *hi = fmax (*hi, z[0] + s->offset);
+    }
+  yT[0] = z[0] + s->offset, yT[1] = z[1];
+  memcpy (m, z + 2, 4 * sizeof *m);
+  return AJ_OK;
+}
+
+int
+aj__sim_restart (aj_sim *s, double t0, const double y0[AJ_DIM])
+{
+  aj_sim_stats kept = s->stats;
+  double t_reset = s->t_reset;
+  int status = aj_sim_reset (s, t0, y0);
+  kept.rhs_evals += s->stats.rhs_evals;
+  kept.jac_evals += s->stats.jac_evals;
+  s->stats = kept;
+  s->t_reset = t_reset;
+  return status;
 }

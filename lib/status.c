@@ -21,6 +21,8 @@ aj_strerror (int status)
       return "no periodic steady state: the joint spins through full turns";
     case AJ_ENORELAX:
       return "never relaxed within the time cap";
+    case AJ_EUNSTABLE:
+      return "the periodic orbit found is unstable (a Floquet multiplier outside the unit circle)";
     case AJ_ETIMECAP:
       return "simulated-time cap reached";
     default:

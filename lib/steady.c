@@ -6,9 +6,15 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
 #include "internal.h"
 #include "sim.h"
+
+const char *const aj_steady_method_names[] = { "auto", "integrate", "shooting", NULL };
+
+#define NEWTON_MAX 12
+#define UNSTABLE (1 + 1e-6)
 
 struct aj_steady_ws
 {
@@ -22,7 +28,8 @@ aj_steady_options_default (aj_steady_options *o, const aj_params *p)
 {
   *o = (aj_steady_options) { .freq = p->freq, .phase = p->phase,
                              .reference = p->theta_rest, .tol = 1e-9, .atol = 1e-15,
-                             .max_periods = 20000, .samples = 256, .nharm = 8 };
+                             .max_periods = 20000, .samples = 256, .nharm = 8,
+                             .method = AJ_STEADY_AUTO, .floquet = 0 };
 }
 
 aj_steady_ws *
@@ -152,37 +159,67 @@ range_step (aj_sim *s, const aj_sim_segment *seg, void *data)
   return 0;
 }
 
-int
-aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady *out)
+/* Eigenvalues of the 2 x 2 monodromy matrix. */
+static void
+multipliers (const double m[4], aj_steady *out)
 {
-  if (!(isfinite (o->freq) && o->freq > 0 && o->tol > 0 && o->atol >= 0 && o->max_periods > 0)
-      || o->nharm < 1 || o->nharm > AJ_MAX_HARMONICS || 2 * o->nharm >= w->n
-      || o->samples != w->n)
-    AJ_FAIL (GSL_EINVAL);
-  const aj_params *p = aj__sim_params (s);
-  /* Without passive stiffness the model is 2 pi periodic in theta, and a
-     periodic state may advance by whole turns each period. */
-  int angle_periodic = p != NULL && p->eta_p == 0;
-  double period = 1 / o->freq, w_drive = AJ_TWO_PI * o->freq;
-  double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM];
-  double d_prev = NAN, turns = 0;
-  unsigned long k;
-  int converged = 0, status;
+  double tr = m[0] + m[3], det = m[0] * m[3] - m[1] * m[2], disc = tr * tr / 4 - det;
+  if (disc >= 0)
+    {
+      double r = sqrt (disc);
+      out->floquet[0] = gsl_complex_rect (tr / 2 + r, 0);
+      out->floquet[1] = gsl_complex_rect (tr / 2 - r, 0);
+    }
+  else
+    {
+      double r = sqrt (-disc);
+      out->floquet[0] = gsl_complex_rect (tr / 2, r);
+      out->floquet[1] = gsl_complex_rect (tr / 2, -r);
+    }
+  out->floquet_max = fmax (gsl_complex_abs (out->floquet[0]), gsl_complex_abs (out->floquet[1]));
+  out->unstable = out->floquet_max > UNSTABLE;
+}
 
+typedef struct
+{
+  double period, w;
+  int angle_periodic;
+  double rel, atol;
+} steady_setup;
+
+/* The period-map residual, scaled: theta, and omega / w. */
+static double
+residual (const steady_setup *ss, const double y0[], const double y1[], double *turns)
+{
+  double dtheta = y1[0] - y0[0];
+  *turns = ss->angle_periodic ? round (dtheta / AJ_TWO_PI) : 0;
+  dtheta -= *turns * AJ_TWO_PI;
+  return fmax (fabs (dtheta), fabs (y1[1] - y0[1]) / ss->w);
+}
+
+/* Plain integration: period after period until the boundary states agree.
+   With STOP_AFTER > 0, give up quietly after that many periods, leaving in
+   *RATE the contraction per period they showed (for the automatic choice). */
+static int
+integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
+           unsigned long stop_after, aj_steady *out, double *rate, int *converged)
+{
+  double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], d_prev = NAN, turns = 0;
+  unsigned long k, limit = stop_after ? stop_after : o->max_periods;
+  int status;
+  *converged = 0;
+  *rate = NAN;
   aj_sim_state (s, prev);
   double lowest = prev[0], highest = prev[0];
-  for (k = 1; k <= o->max_periods && !converged; k++)
+  for (k = 1; k <= limit && !*converged; k++)
     {
       range span = { prev[0], prev[0] };
-      if ((status = aj_sim_run (s, t_start + (double) k * period, range_step, &span)))
+      if ((status = aj_sim_run (s, t_start + (double) k * ss->period, range_step, &span)))
         return status;
       aj_sim_state (s, y);
       lowest = fmin (lowest, y[0]);
       highest = fmax (highest, y[0]);
-      double dtheta = y[0] - prev[0];
-      turns = angle_periodic ? round (dtheta / AJ_TWO_PI) : 0;
-      dtheta -= turns * AJ_TWO_PI;
-      double d = fmax (fabs (dtheta), fabs (y[1] - prev[1]) / w_drive);
+      double d = residual (ss, prev, y, &turns);
       /* What is left of the transient is about d r / (1 - r) for a
          contraction r per period: small steps of a slow decay are not
          convergence. */
@@ -191,26 +228,135 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
         {
           double r = d / d_prev;
           left = d * fmax (1, r / (1 - r));
+          *rate = r;
         }
-      double tol = o->tol * (span.hi - span.lo) + o->atol;
-      converged = d <= 1e-3 * tol || left <= tol;
+      double tol = ss->rel * (span.hi - span.lo) + ss->atol;
+      *converged = d <= 1e-3 * tol || left <= tol;
       d_prev = d;
       prev[0] = y[0], prev[1] = y[1];
     }
-  if (!converged)
+  out->periods += k - 1;
+  out->turns = turns;
+  if (!*converged && !stop_after)
     {
-      out->periods = o->max_periods;
       out->spins = highest - lowest >= AJ_TWO_PI;
       AJ_FAIL (out->spins ? AJ_ESPIN : AJ_ENOCONVERGE);
     }
-  out->periods = k - 1;
+  return AJ_OK;
+}
+
+/* Newton on P(y) - y = 0 from the current state; 1 in *FOUND on success,
+   with the simulation reset onto the orbit and the multipliers set. */
+static int
+shoot (aj_sim *s, const steady_setup *ss, aj_steady *out, int *found)
+{
+  double t0 = aj_sim_time (s), y[AJ_DIM], yT[AJ_DIM], m[4], lo, hi, turns;
+  double best[AJ_DIM], step[AJ_DIM] = { 0, 0 }, err_best = INFINITY, lambda = 1;
+  int status;
+  *found = 0;
+  aj_sim_state (s, y);
+  best[0] = y[0], best[1] = y[1];
+  for (unsigned it = 0; it < NEWTON_MAX; it++)
+    {
+      if ((status = aj__sim_period_map (s, t0, ss->period, y, yT, m, &lo, &hi)))
+        return status;
+      out->periods++;
+      out->newton = it + 1;
+      double err = residual (ss, y, yT, &turns);
+      if (!(err < err_best))
+        {
+          /* Damped step: back off along the last Newton direction. */
+          lambda /= 4;
+          if (lambda < 1e-3)
+            break;
+          y[0] = best[0] + lambda * step[0], y[1] = best[1] + lambda * step[1];
+          continue;
+        }
+      err_best = err;
+      best[0] = y[0], best[1] = y[1];
+      if (err <= ss->rel * (hi - lo) + ss->atol)
+        {
+          multipliers (m, out);
+          out->turns = turns;
+          out->shot = 1;
+          *found = 1;
+          return aj__sim_restart (s, t0, y);
+        }
+      /* (M - I) step = -(P(y) - y), with whole turns taken out of theta. */
+      double r0 = yT[0] - y[0] - turns * AJ_TWO_PI, r1 = yT[1] - y[1];
+      double a = m[0] - 1, b = m[1], c = m[2], dd = m[3] - 1, det = a * dd - b * c;
+      if (!(fabs (det) > 1e-14 * (fabs (a * dd) + fabs (b * c))))
+        break;
+      step[0] = -(dd * r0 - b * r1) / det;
+      step[1] = -(-c * r0 + a * r1) / det;
+      lambda = 1;
+      y[0] += step[0], y[1] += step[1];
+    }
+  /* Newton failed: fall back from the best point it saw. */
+  return aj__sim_restart (s, t0, best);
+}
+
+int
+aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady *out)
+{
+  if (!(isfinite (o->freq) && o->freq > 0 && o->tol > 0 && o->atol >= 0 && o->max_periods > 0)
+      || o->nharm < 1 || o->nharm > AJ_MAX_HARMONICS || 2 * o->nharm >= w->n
+      || o->samples != w->n || (unsigned) o->method > AJ_STEADY_SHOOTING)
+    AJ_FAIL (GSL_EINVAL);
+  const aj_params *p = aj__sim_params (s);
+  /* Never ask the period map for more than the integrator delivers: a
+     period of steps at rtol leaves errors of a few rtol. */
+  steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq,
+                      /* Without passive stiffness the model is 2 pi periodic in theta,
+                         and a periodic state may advance by whole turns each period. */
+                      p != NULL && p->eta_p == 0,
+                      fmax (o->tol, aj__sim_rtol (s)), o->atol };
+  int status, converged = 0, found = 0;
+  double rate = NAN;
+  out->periods = 0;
+  out->newton = 0;
+  out->shot = 0;
+  out->spins = 0;
+  out->turns = 0;
+  out->floquet_max = NAN;
+  out->unstable = 0;
+  out->floquet[0] = out->floquet[1] = gsl_complex_rect (NAN, NAN);
+
+  if (o->method == AJ_STEADY_AUTO)
+    {
+      /* Two periods show the contraction; shoot when many more would be
+         needed to reach the tolerance. */
+      if ((status = integrate (s, &ss, o, 2, out, &rate, &converged)))
+        return status;
+      if (!converged && !(rate < 0.2))
+        if ((status = shoot (s, &ss, out, &found)))
+          return status;
+    }
+  else if (o->method == AJ_STEADY_SHOOTING)
+    {
+      if ((status = shoot (s, &ss, out, &found)))
+        return status;
+    }
+  if (!converged && !found)
+    if ((status = integrate (s, &ss, o, 0, out, &rate, &converged)))
+      return status;
+  if (!found && o->floquet)
+    {
+      double y[AJ_DIM], yT[AJ_DIM], m[4], lo, hi;
+      aj_sim_state (s, y);
+      if ((status = aj__sim_period_map (s, aj_sim_time (s), ss.period, y, yT, m, &lo, &hi)))
+        return status;
+      multipliers (m, out);
+    }
 
   /* Measure one more period. */
-  period_measure m = { w, aj_sim_time (s), period, 1, y[0], y[0], 0 };
+  double y[AJ_DIM];
+  aj_sim_state (s, y);
+  period_measure m = { w, aj_sim_time (s), ss.period, 1, y[0], y[0], 0 };
   out->t0 = m.t0;
   out->y0[0] = y[0], out->y0[1] = y[1];
   w->theta[0] = y[0];
-  status = aj_sim_run (s, m.t0 + period, measure_step, &m);
+  status = aj_sim_run (s, m.t0 + ss.period, measure_step, &m);
   if (status)
     return status;
   if (m.next != w->n)
@@ -219,7 +365,7 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
     return status;
   /* The samples start at w t0; harmonics are quoted relative to
      sin (n (w t + phase)). */
-  double shift = o->phase + w_drive * m.t0;
+  double shift = o->phase + ss.w * m.t0;
   for (size_t n = 1; n <= o->nharm; n++)
     {
       aj_harmonic *h = &out->h[n];
@@ -236,7 +382,6 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
   out->mean = out->h[0].cos_coef;
   out->bias = out->mean - o->reference;
   out->thd = aj_spectrum_thd (out->h, o->nharm);
-  out->turns = turns;
-  out->spins = turns != 0 || out->p2p >= AJ_TWO_PI;
+  out->spins = out->turns != 0 || out->p2p >= AJ_TWO_PI;
   return AJ_OK;
 }

@@ -67,10 +67,10 @@ else
 fi
 
 # A failed point is nan, reported; the rest are kept.
-run aj-map --x freq:1:100:3 --y eta_p:1:1:1 --max-periods 3
+run aj-map --x freq:1:100:3 --y eta_p:1:1:1 --max-periods 3 --method integrate
 ok $(( status != 0 || $(grep -c ' nan$' "$TMP/out") < 1 || $(grep -c '^aj-map: freq = ' "$TMP/err") < 1 )) \
   "failed points: nan rows and stderr lines, exit 0"
-run aj-map --x freq:1:100:3 --y eta_p:1:1:1 --max-periods 3 --strict
+run aj-map --x freq:1:100:3 --y eta_p:1:1:1 --max-periods 3 --method integrate --strict
 ok $(( status != 1 )) "--strict: exit 1"
 
 for args in "--x foo:1:2:3 --y eta_p:1:2:3" "--x eta_p:1:2:0 --y freq:1:2:3" \

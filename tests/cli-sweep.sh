@@ -2,7 +2,7 @@
 # amplitude, and against aj-bode; failures as nan rows; bad input.
 . "$top_srcdir/tests/lib.sh"
 
-COLS="# freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg lin_dc_deg amp2_deg lin_amp2_deg periods spins"
+COLS="# freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet"
 run aj-sweep --points 5 --fmin 0.1 --fmax 100 --amplitude 0.01
 ok $status "small-amplitude sweep"
 [ "$(grep '^#' "$TMP/out" | tail -n 1)" = "$COLS" ]; ok $? "columns named last"
@@ -36,11 +36,11 @@ awk -v e="${13}" -v b="$3" -v l="${15}" 'BEGIN { if (e < 0) e = -e;
 ok $? "a = 1, mu_m = 10: amp1 departs from linear (amp1_err ${13}), bias $3 deg toward extension"
 
 # A failed point is a nan row and a line on stderr; --strict makes it fatal.
-run aj-sweep --points 3 --fmin 1 --fmax 4 --max-periods 2 --freq 1
+run aj-sweep --points 3 --fmin 1 --fmax 4 --max-periods 2 --method integrate
 nan=$(grep -v '^#' "$TMP/out" | grep -c ' nan ')
 ok $(( status != 0 || nan < 1 || $(grep -c '^aj-sweep: f = ' "$TMP/err") != nan )) \
   "unconverged points: nan rows, one stderr line each, exit 0 ($nan)"
-run aj-sweep --points 3 --fmin 1 --fmax 4 --max-periods 2 --strict
+run aj-sweep --points 3 --fmin 1 --fmax 4 --max-periods 2 --method integrate --strict
 ok $(( status != 1 )) "--strict: exit 1"
 
 # Spinning is reported as such.

@@ -105,7 +105,8 @@ main (void)
   aj_steady_ws *w = aj_steady_ws_alloc (256);
   aj_steady_options o;
   aj_steady st;
-  double y0[2] = { p.theta_rest, 0 };
+  double y0[2];
+  aj_response_orbit_start (r, p.freq, y0);
   aj_steady_options_default (&o, &p);
   aj_sim_reset (s, 0, y0);
   aj_steady_state (s, w, &o, &st);
@@ -113,6 +114,7 @@ main (void)
 
   /* Failed points are NaN with their status; the rest are kept. */
   m.steady.max_periods = 2;
+  m.steady.method = AJ_STEADY_INTEGRATE;
   collect c3 = { 0 };
   ok (aj_map_run (&m, &base, row_fn, &c3) == AJ_OK && c3.rows == 3, "a map with failing points runs");
   ok (c3.nan_points > 0 && c3.nan_points < 9, "failed points NaN, %zu of 9", c3.nan_points);

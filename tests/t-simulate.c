@@ -118,6 +118,7 @@ main (void)
 
   /* Non-convergence is an error, not a number. */
   o.max_periods = 2;
+  o.method = AJ_STEADY_INTEGRATE;
   aj_sim_reset (s, 0, z0);
   ok (aj_steady_state (s, ws, &o, &out) == AJ_ENOCONVERGE, "2 periods: AJ_ENOCONVERGE");
   aj_sim_free (s);

@@ -140,6 +140,7 @@ main (void)
   p.freq = 100;
   o.freq = 100;
   o.max_periods = 5;
+  o.method = AJ_STEADY_INTEGRATE;
   s = aj_sim_alloc (&p, &so);
   aj_sim_reset (s, 0, y0);
   ok (aj_steady_state (s, ws, &o, &st) == AJ_ENOCONVERGE, "capped at 5 periods at f = 100: AJ_ENOCONVERGE");

@@ -1,0 +1,166 @@
+/* t-shooting: Newton on the period map.  On linear oscillators the
+   Floquet multipliers are exp (T lambda) of the system's eigenvalues, and an
+   orbit of a negatively damped one is found and flagged unstable; on the
+   model, shooting and integration agree on p2p across the benchmark's
+   workloads, and shooting needs far fewer periods at light damping. */
+#include <config.h>
+#include <math.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include "asymjoint.h"
+#include "tap.h"
+
+typedef struct { double w0, c, F, w; } oscillator;   /* x'' + c x' + w0^2 x = F sin w t */
+
+static int
+rhs (double t, const double y[], double f[], void *params)
+{
+  const oscillator *o = params;
+  f[0] = y[1];
+  f[1] = o->F * sin (o->w * t) - o->c * y[1] - o->w0 * o->w0 * y[0];
+  return GSL_SUCCESS;
+}
+
+static int
+jac (double t, const double y[], double *dfdy, double dfdt[], void *params)
+{
+  (void) y;
+  const oscillator *o = params;
+  dfdy[0] = 0, dfdy[1] = 1, dfdy[2] = -o->w0 * o->w0, dfdy[3] = -o->c;
+  dfdt[0] = 0, dfdt[1] = o->F * o->w * cos (o->w * t);
+  return GSL_SUCCESS;
+}
+
+/* exp (T lambda) for the eigenvalues of [[0, 1], [-w0^2, -c]], the larger
+   modulus first. */
+static void
+expected (const oscillator *o, double T, gsl_complex mu[2])
+{
+  gsl_complex l1, l2;
+  double disc = o->c * o->c - 4 * o->w0 * o->w0;
+  if (disc < 0)
+    l1 = gsl_complex_rect (-o->c / 2, sqrt (-disc) / 2), l2 = gsl_complex_conjugate (l1);
+  else
+    l1 = gsl_complex_rect ((-o->c + sqrt (disc)) / 2, 0), l2 = gsl_complex_rect ((-o->c - sqrt (disc)) / 2, 0);
+  mu[0] = gsl_complex_exp (gsl_complex_mul_real (l1, T));
+  mu[1] = gsl_complex_exp (gsl_complex_mul_real (l2, T));
+}
+
+static int
+run (oscillator *o, double freq, aj_steady_method method, aj_steady *out)
+{
+  gsl_odeiv2_system sys = { rhs, jac, 2, o };
+  aj_sim_options so;
+  aj_sim_options_default (&so);
+  so.rtol = 1e-12, so.atol = 1e-14;
+  aj_sim *s = aj_sim_alloc_system (&sys, &so);
+  aj_steady_ws *w = aj_steady_ws_alloc (256);
+  aj_steady_options opt = { .freq = freq, .phase = 0, .reference = 0, .tol = 1e-12,
+                            .max_periods = 1000, .samples = 256, .nharm = 4,
+                            .method = method, .floquet = 1 };
+  double y0[2] = { 0, 0 };
+  aj_sim_reset (s, 0, y0);
+  int status = aj_steady_state (s, w, &opt, out);
+  aj_sim_free (s);
+  aj_steady_ws_free (w);
+  return status;
+}
+
+int
+main (void)
+{
+  plan (15);
+  aj_steady out;
+  gsl_complex mu[2];
+
+  /* Underdamped: complex pair, |mu| = exp (-c T / 2). */
+  oscillator o = { 7.3, 0.9, 2.1, 2 * M_PI * 1.3 };
+  ok (run (&o, 1.3, AJ_STEADY_SHOOTING, &out) == AJ_OK && out.shot, "shooting finds the forced orbit");
+  expected (&o, 1 / 1.3, mu);
+  double e = fmin (gsl_complex_abs (gsl_complex_sub (out.floquet[0], mu[0])),
+                   gsl_complex_abs (gsl_complex_sub (out.floquet[0], mu[1])));
+  ok (e < 1e-9, "a Floquet multiplier is exp (T lambda) (off by %g)", e);
+  is_rel (out.floquet_max, exp (-0.9 / 2 / 1.3), 1e-9, "|mu| = exp (-c T / 2)");
+  double re = 7.3 * 7.3 - o.w * o.w, im = 0.9 * o.w;
+  is_rel (out.p2p, 2 * 2.1 / hypot (re, im), 1e-9, "and its p2p is the closed form");
+  ok (!out.unstable && out.newton <= 3, "stable, found in %u Newton steps (linear: one)", out.newton);
+
+  /* Overdamped: two real multipliers. */
+  oscillator od = { 2, 9, 1, 2 * M_PI * 0.7 };
+  run (&od, 0.7, AJ_STEADY_SHOOTING, &out);
+  expected (&od, 1 / 0.7, mu);
+  is_rel (GSL_REAL (out.floquet[0]), GSL_REAL (mu[0]), 1e-8, "overdamped: the larger real multiplier");
+  is_rel (GSL_REAL (out.floquet[1]), GSL_REAL (mu[1]), 1e-6, "and the smaller");
+
+  /* Floquet from the integration path too. */
+  ok (run (&o, 1.3, AJ_STEADY_INTEGRATE, &out) == AJ_OK && !out.shot
+      && fabs (out.floquet_max - exp (-0.9 / 2 / 1.3)) < 1e-9, "integration reports the same multipliers");
+
+  /* Negative damping: the forced orbit exists but repels. */
+  oscillator un = { 7.3, -0.4, 2.1, 2 * M_PI * 1.3 };
+  ok (run (&un, 1.3, AJ_STEADY_SHOOTING, &out) == AJ_OK && out.shot, "shooting finds the repelling orbit");
+  ok (out.unstable && fabs (out.floquet_max - exp (0.4 / 2 / 1.3)) < 1e-8,
+      "and flags it unstable (|mu| %g = exp (-c T / 2))", out.floquet_max);
+
+  /* The model: shooting and integration agree, across the workloads. */
+  const double pts[][4] = {   /* eta_a, eta_p, freq, mu_m (eta_eff 1000 when mu_m != 1) */
+    { 1000, 1, 1, 1 }, { 10, 100, 1, 1 }, { 3000, 0.01, 1, 1 }, { 1000, 1, 40, 1 },
+    { 1000, 300, 0.03, 1 }, { 1000, 1, 100, 1 }, { 1000, 1, 3, 10 }, { 1000, 1, 0.1, 0.1 } };
+  double worst = 0;
+  unsigned long periods_int = 0, periods_shoot = 0;
+  int failures = 0;
+  for (size_t i = 0; i < sizeof pts / sizeof *pts; i++)
+    {
+      aj_params p;
+      aj_params_default (&p);
+      p.eta_fl = p.eta_ext = pts[i][0], p.eta_p = pts[i][1], p.freq = pts[i][2], p.mu_m = pts[i][3];
+      if (p.mu_m != 1)
+        aj_params_set_eta_eff (&p, 1000);
+      aj_sim_options so;
+      aj_sim_options_default (&so);
+      so.rtol = 1e-10;
+      aj_steady_options opt;
+      aj_steady_options_default (&opt, &p);
+      aj_steady_ws *w = aj_steady_ws_alloc (256);
+      aj_sim *s = aj_sim_alloc (&p, &so);
+      double y0[2] = { p.theta_rest, 0 }, p2p[2];
+      for (int m = 0; m < 2; m++)
+        {
+          aj_steady st;
+          opt.method = m ? AJ_STEADY_SHOOTING : AJ_STEADY_INTEGRATE;
+          aj_sim_reset (s, 0, y0);
+          failures += aj_steady_state (s, w, &opt, &st) != AJ_OK || st.unstable;
+          p2p[m] = st.p2p;
+          *(m ? &periods_shoot : &periods_int) += st.periods;
+        }
+      worst = fmax (worst, fabs (p2p[1] - p2p[0]) * 180 / M_PI);
+      aj_sim_free (s);
+      aj_steady_ws_free (w);
+    }
+  ok (failures == 0, "8 model points from the workloads: both methods converge, stable");
+  ok (worst < 1e-6, "shooting and integration agree on p2p (worst %g deg)", worst);
+  ok (periods_shoot * 5 < periods_int, "shooting: %lu periods against %lu", periods_shoot, periods_int);
+
+  /* An unstable orbit of the model: the gated joint at parametric resonance. */
+  aj_params p;
+  aj_params_default (&p);
+  p.gating = AJ_GATING_ACTIVATION, p.freq = 14, p.amplitude = 1;
+  aj_sim_options so;
+  aj_sim_options_default (&so);
+  aj_steady_options opt;
+  aj_steady_options_default (&opt, &p);
+  opt.method = AJ_STEADY_SHOOTING;
+  aj_sim *s = aj_sim_alloc (&p, &so);
+  aj_steady_ws *w = aj_steady_ws_alloc (256);
+  double y0[2] = { p.theta_rest, 0 };
+  aj_sim_reset (s, 0, y0);
+  aj_steady st;
+  int status = aj_steady_state (s, w, &opt, &st);
+  ok (status == AJ_OK && st.shot, "gated joint at f = 14: shooting finds an orbit");
+  ok (st.unstable && st.floquet_max > 1, "which is unstable (|mu| = %g): flagged, not the attractor",
+      st.floquet_max);
+  aj_sim_free (s);
+  aj_steady_ws_free (w);
+  return exit_status ();
+}
