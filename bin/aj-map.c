@@ -9,7 +9,7 @@
 
 #define DEG AJ_CLI_DEG
 
-enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS };
+enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS, OPT_START };
 
 static struct aj_cli cli;
 
@@ -31,11 +31,14 @@ usage (int status)
           "                       N points, log-spaced (default) or lin; a log axis\n"
           "                       needs MIN > 0\n"
           "      --metric LIST    comma list of p2p bias amp1 phase1 thd ext fl\n"
-          "                       nl_ratio relax lin_p2p rho regime floquet (p2p);\n"
-          "                       columns p2p_deg bias_deg amp1_deg phase1_deg thd\n"
-          "                       ext_deg fl_deg nl_ratio relax lin_p2p_deg rho_db\n"
-          "                       regime floquet\n"
+          "                       nl_ratio relax lin_p2p rho regime floquet periods\n"
+          "                       evals (p2p); columns p2p_deg bias_deg amp1_deg\n"
+          "                       phase1_deg thd ext_deg fl_deg nl_ratio relax\n"
+          "                       lin_p2p_deg rho_db regime floquet periods evals\n"
+          "                       (periods, evals: the cost of the steady state)\n"
           "      --threads N      threads, 0 for all cores (0)\n"
+          "      --start orbit|rest   start each steady state on the linear orbit\n"
+          "                       (orbit) or at rest at theta* (rest)\n"
           "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
           "unless --mu-j is given or mu_j is an axis).\n\n", cli.prog);
   aj_cli_help_steady (stdout);
@@ -66,7 +69,8 @@ parse_metrics (const char *arg, aj_map_spec *m)
       int k = aj_name_lookup (aj_metric_names, tok);
       if (k < 0)
         aj_cli_usage_error (&cli, "--metric: unknown metric '%s' (expected p2p bias amp1 "
-                            "phase1 thd ext fl nl_ratio relax lin_p2p rho regime floquet)", tok);
+                            "phase1 thd ext fl nl_ratio relax lin_p2p rho regime floquet "
+                            "periods evals)", tok);
       for (size_t j = 0; j < m->nmetrics; j++)
         if (m->metrics[j] == (aj_metric) k)
           aj_cli_usage_error (&cli, "--metric: '%s' is listed twice", tok);
@@ -146,6 +150,7 @@ main (int argc, char **argv)
     { "y", required_argument, NULL, OPT_Y },
     { "metric", required_argument, NULL, OPT_METRIC },
     { "threads", required_argument, NULL, OPT_THREADS },
+    { "start", required_argument, NULL, OPT_START },
     { NULL, 0, NULL, 0 }
   };
   aj_map_spec m;
@@ -162,6 +167,12 @@ main (int argc, char **argv)
       case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
       case OPT_METRIC: parse_metrics (optarg, &m); break;
       case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
+      case OPT_START:
+        {
+          static const char *const starts[] = { "orbit", "rest", NULL };
+          m.start_at_rest = aj_cli_choice (&cli, "--start", optarg, starts);
+          break;
+        }
       default:
         if (!aj_cli_common (&cli, c, optarg, argv, usage))
           usage (AJ_EXIT_USAGE);

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <gsl/gsl_complex.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
@@ -107,6 +108,8 @@ main (int argc, char **argv)
       aj_cli_progress (&cli, (size_t) i, (size_t) points);
       p.freq = f;
       so.freq = f;
+      /* the slowest linear decay rate, for the steady-state search */
+      so.decay = aj_linear_decay (aj_response_linear (r));
       status = aj_response_eval (r, f, so.nharm, lin_h, &lp);
       /* Start on the linear orbit: only the nonlinear transient is left. */
       if (!status)

@@ -288,10 +288,12 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
                             "both muscle ratios from mu_m)", cli->eta_option);
       aj_params_set_eta_eff (&cli->p, cli->eta_eff);
     }
-  /* The accuracy asked for on p2p sets the per-step tolerances: measured
-     p2p errors stay well below rtol in degrees (see the benchmark). */
+  /* The accuracy asked for on p2p sets the per-step tolerances: the p2p
+     error measured by the benchmark is about rtol/2 of the motion, which
+     reaches ~3 rad at resonance, so rtol = accuracy (rad) / 2 keeps it
+     below the accuracy. */
   if (!cli->rtol_given)
-    cli->sim.rtol = fmin (1e-3, cli->accuracy * AJ_CLI_DEG / 10);
+    cli->sim.rtol = fmin (1e-3, cli->accuracy / 2);
   if (!cli->atol_given)
     cli->sim.atol = cli->sim.rtol * 1e-3;
   if (aj_params_check (&cli->p, &bad) != AJ_OK)
@@ -345,7 +347,8 @@ aj_cli_help_sim (FILE *out)
 "                       rk1imp, bsimp, msadams, msbdf (implicit ones use the\n"
 "                       analytic Jacobian)\n"
 "      --accuracy DEG   accuracy wanted on p2p, degrees (1e-4): sets --rtol\n"
-"                       to DEG/10 (at most 1e-3) and --atol to rtol/1000\n"
+"                       to DEG/2 in radians (at most 1e-3) and --atol to\n"
+"                       rtol/1000\n"
 "      --rtol X         relative tolerance per step, in (0, 1) (from --accuracy)\n"
 "      --atol X         absolute tolerance per step, >= 0 (from --accuracy)\n"
 "      --max-periods N  periods allowed to reach the steady state (20000)\n"

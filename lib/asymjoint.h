@@ -191,6 +191,9 @@ int aj_linear_at (const aj_params *p, aj_linear *lin);
    input's sine. */
 gsl_complex aj_linear_h (const aj_linear *lin, int input, double freq);
 
+/* The slowest decay rate of free motion, -max Re(pole), 1/time. */
+double aj_linear_decay (const aj_linear *lin);
+
 /* Filter regime from rho in dB: 1 (I) when rho >= pass_db, 3 (III) when
    rho <= stop_db, 2 (II) between, 0 when rho is not a number. */
 int aj_regime (double rho_db, double pass_db, double stop_db);
@@ -272,7 +275,7 @@ int aj_response_eval (aj_response *r, double freq, size_t nharm,
                       aj_harmonic h[], aj_response_point *pt);
 
 /* The state (theta, omega) at t = 0 on the linear prediction's periodic
-   orbit at FREQ, all harmonics included: a start for the nonlinear
+   orbit at FREQ (its first 128 harmonics): a start for the nonlinear
    steady state from which only the nonlinear part of the transient must
    decay. */
 int aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM]);
@@ -411,6 +414,12 @@ typedef struct
   aj_steady_method method;  /* AJ_STEADY_AUTO */
   int floquet;              /* compute the Floquet multipliers even when
                                integrating (shooting always has them) */
+  double decay;             /* the slowest linear decay rate (1/time), or 0
+                               when unknown: with it the transient is
+                               first left to decay for ln(1/tol)/decay
+                               (when that is shorter than a period), a
+                               fast contraction needs one measured period,
+                               and a slow one goes to shooting at once */
 } aj_steady_options;
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */
@@ -501,11 +510,15 @@ typedef enum
 {
   AJ_METRIC_P2P, AJ_METRIC_BIAS, AJ_METRIC_AMP1, AJ_METRIC_PHASE1, AJ_METRIC_THD,
   AJ_METRIC_EXT, AJ_METRIC_FL, AJ_METRIC_NL_RATIO, AJ_METRIC_RELAX,
-  AJ_METRIC_LIN_P2P, AJ_METRIC_RHO, AJ_METRIC_REGIME, AJ_METRIC_FLOQUET, AJ_NMETRICS
+  AJ_METRIC_LIN_P2P, AJ_METRIC_RHO, AJ_METRIC_REGIME, AJ_METRIC_FLOQUET,
+  AJ_METRIC_PERIODS, AJ_METRIC_EVALS, AJ_NMETRICS
 } aj_metric;
 /* "p2p", "bias", "amp1", "phase1", "thd", "ext", "fl", "nl_ratio", "relax",
-   "lin_p2p", "rho", "regime", "floquet", NULL; and the output column names
-   with units ("p2p_deg", ..., "rho_db", "regime", "floquet").  floquet is
+   "lin_p2p", "rho", "regime", "floquet", "periods", "evals", NULL; and the
+   output column names with units ("p2p_deg", ..., "rho_db", "regime",
+   "floquet", "periods", "evals").  periods and evals are the cost of the
+   point's steady state: drive periods integrated (Newton iterations
+   included) and right-hand-side evaluations.  floquet is
    the largest Floquet multiplier modulus of the orbit; a point whose orbit
    is unstable (floquet > 1) has every other steady-state metric NaN and
    the status AJ_EUNSTABLE.  Angle metrics are in radians in
@@ -541,6 +554,8 @@ typedef struct
   size_t nmetrics;
   double eta_eff;                /* NaN, or re-applied at every point */
   int relax_passive;             /* relax with mu_j = 0 (as aj-relax does) */
+  int start_at_rest;             /* start the steady state at (theta*, 0)
+                                    instead of on the linear orbit */
   aj_relax_options relax;
   aj_sim_options sim;
   aj_steady_options steady;      /* freq, phase and reference are taken

@@ -37,6 +37,15 @@ shape (aj_drive_kind kind, double s, double out[2])
 }
 
 void
+aj__drive_at_sine (const aj_params *p, double amplitude, double s, double A[2])
+{
+  double d[2];
+  shape (p->drive, s, d);
+  A[AJ_FL] = p->op_fl + amplitude * d[AJ_FL];
+  A[AJ_EXT] = p->op_ext + amplitude * d[AJ_EXT];
+}
+
+void
 aj__drive_at_phase (const aj_params *p, double amplitude, double tau,
                     double A[2])
 {

@@ -6,6 +6,8 @@
 /* Activations at drive phase tau = w t + phase, for amplitude AMPLITUDE. */
 void aj__drive_at_phase (const aj_params *p, double amplitude, double tau,
                          double A[2]);
+/* The same, given s = sin (tau). */
+void aj__drive_at_sine (const aj_params *p, double amplitude, double s, double A[2]);
 /* dA_i/dt at time t (before clipping). */
 void aj__drive_rate (const aj_params *p, double t, double dA[2]);
 #endif

@@ -59,3 +59,9 @@ aj_unwrap (double phase, double previous)
 {
   return phase + AJ_TWO_PI * round ((previous - phase) / AJ_TWO_PI);
 }
+
+double
+aj_linear_decay (const aj_linear *lin)
+{
+  return -fmax (GSL_REAL (lin->pole[0]), GSL_REAL (lin->pole[1]));
+}

@@ -11,10 +11,10 @@
 #include "internal.h"
 
 const char *const aj_metric_names[] = { "p2p", "bias", "amp1", "phase1", "thd", "ext",
-  "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", "floquet", NULL };
+  "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", "floquet", "periods", "evals", NULL };
 const char *const aj_metric_columns[] = { "p2p_deg", "bias_deg", "amp1_deg", "phase1_deg",
   "thd", "ext_deg", "fl_deg", "nl_ratio", "relax", "lin_p2p_deg", "rho_db", "regime",
-  "floquet", NULL };
+  "floquet", "periods", "evals", NULL };
 const char *const aj_axis_names[] = { "eta_a", "eta_fl", "eta_ext", "eta_eff", "eta_p",
   "mu_j", "mu_m", "gamma", "inertia", "lmin", "freq", "amplitude", NULL };
 enum { AXIS_ETA_EFF = 3 };
@@ -221,7 +221,8 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
 {
   double v[AJ_NMETRICS];
   int want_floquet = wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_FLOQUET);
-  int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO) || want_floquet;
+  int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO)
+                || wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_EVALS);
   int need_lin = need_nl || wants (m, AJ_METRIC_NL_RATIO, AJ_METRIC_NL_RATIO)
                  || wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME);
   int status;
@@ -244,12 +245,20 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
       double y0[AJ_DIM];
       so.freq = p->freq, so.phase = p->phase, so.reference = p->theta_rest;
       so.floquet = so.floquet || want_floquet;
+      so.decay = aj_linear_decay (aj_response_linear (w->resp));
       /* Start on the linear orbit: only the nonlinear transient is left. */
-      if ((status = aj_response_orbit_start (w->resp, p->freq, y0))
-          || (status = aj_sim_set_params (w->sim, p)) || (status = aj_sim_reset (w->sim, 0, y0))
+      if ((status = aj_response_orbit_start (w->resp, p->freq, y0)))
+        return status;
+      if (m->start_at_rest)
+        y0[0] = aj_response_linear (w->resp)->theta_star, y0[1] = 0;
+      if ((status = aj_sim_set_params (w->sim, p)) || (status = aj_sim_reset (w->sim, 0, y0))
           || (status = aj_steady_state (w->sim, w->steady, &so, &st)))
         return status;
+      aj_sim_stats cost;
+      aj_sim_stats_get (w->sim, &cost);
       v[AJ_METRIC_FLOQUET] = st.floquet_max;
+      v[AJ_METRIC_PERIODS] = (double) st.periods;
+      v[AJ_METRIC_EVALS] = (double) cost.rhs_evals;
       if (st.unstable)
         {
           /* Not the attractor: only the multiplier is reported. */

@@ -14,7 +14,8 @@ aj_model_torque (const aj_params *p, double theta, double omega,
      th = theta - theta_rest + pi/2, with sin th and cos th from the
      deviation so that they are exact at rest. */
   double dev = theta - p->theta_rest;
-  double sn = cos (dev), cs = -sin (dev);
+  double sin_dev = sin (dev), cos_dev = cos (dev);
+  double sn = cos_dev, cs = -sin_dev;
   int printed = p->geometry == AJ_GEOMETRY_PRINTED;
   double len[2] = { printed ? -cs : 1 - cs, printed ? cs : 1 + cs };
   double dlen[2] = { sn, -sn };             /* dL_i/dtheta; rate = dlen omega */
@@ -42,9 +43,12 @@ aj_model_torque (const aj_params *p, double theta, double omega,
       out->d_u[i] = scale[i] * f_u * arm[i];
     }
 
-  double load_angle = p->gravity == AJ_GRAVITY_PRINTED ? theta : dev;
-  out->torque = muscle - p->eta_p * dev - omega - p->gamma * sin (load_angle);
-  out->d_theta = d_theta - p->eta_p - p->gamma * cos (load_angle);
+  /* The hanging load is a function of the deviation already at hand. */
+  int printed_load = p->gravity == AJ_GRAVITY_PRINTED;
+  double load_sin = printed_load ? sin (theta) : sin_dev;
+  double load_cos = printed_load ? cos (theta) : cos_dev;
+  out->torque = muscle - p->eta_p * dev - omega - p->gamma * load_sin;
+  out->d_theta = d_theta - p->eta_p - p->gamma * load_cos;
   out->d_omega = d_omega - 1;
 }
 

@@ -4,6 +4,7 @@
 #include <config.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include <fftw3.h>
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
@@ -14,11 +15,14 @@
 /* With a = 0 the response is evaluated at this amplitude and scaled: the
    clipped inputs are exactly linear in a this close to the operating point. */
 #define LIMIT_AMPLITUDE 1e-6
+#define ORBIT_HARMONICS 128
 
 struct aj_response
 {
   size_t n;
   double *signal;              /* n samples over one period */
+  double *sine;                /* sin (2 pi j / n), made once */
+  double *u[2];                /* the clipped inputs over one period */
   fftw_complex *spec;          /* n/2 + 1 coefficients */
   fftw_complex *input[2];      /* DFT of the clipped inputs u_i */
   fftw_plan forward, backward; /* signal -> spec, spec -> signal */
@@ -40,10 +44,16 @@ aj_response_alloc (size_t n)
     return NULL;
   r->n = n;
   r->signal = fftw_malloc (n * sizeof *r->signal);
+  r->sine = malloc (n * sizeof *r->sine);
+  r->u[0] = malloc (n * sizeof (double));
+  r->u[1] = malloc (n * sizeof (double));
   r->spec = fftw_malloc ((n / 2 + 1) * sizeof *r->spec);
   r->input[0] = fftw_malloc ((n / 2 + 1) * sizeof (fftw_complex));
   r->input[1] = fftw_malloc ((n / 2 + 1) * sizeof (fftw_complex));
-  if (r->signal && r->spec && r->input[0] && r->input[1])
+  if (r->sine)
+    for (size_t j = 0; j < n; j++)
+      r->sine[j] = sin (AJ_TWO_PI * (double) j / (double) n);
+  if (r->signal && r->sine && r->u[0] && r->u[1] && r->spec && r->input[0] && r->input[1])
     {
       r->forward = fftw_plan_dft_r2c_1d ((int) n, r->signal, r->spec, FFTW_ESTIMATE);
       r->backward = fftw_plan_dft_c2r_1d ((int) n, r->spec, r->signal, FFTW_ESTIMATE);
@@ -66,6 +76,9 @@ aj_response_free (aj_response *r)
   if (r->backward)
     fftw_destroy_plan (r->backward);
   fftw_free (r->signal);
+  free (r->sine);
+  free (r->u[0]);
+  free (r->u[1]);
   fftw_free (r->spec);
   fftw_free (r->input[0]);
   fftw_free (r->input[1]);
@@ -105,11 +118,11 @@ theta_dft (const aj_response *r, size_t k, double w)
 {
   const aj_linear *lin = &r->lin;
   double kw = (double) k * w;
-  gsl_complex den = gsl_complex_rect (lin->k - lin->inertia * kw * kw, lin->c * kw);
-  gsl_complex num = gsl_complex_rect (
-      lin->b[AJ_FL] * r->input[AJ_FL][k][0] + lin->b[AJ_EXT] * r->input[AJ_EXT][k][0],
-      lin->b[AJ_FL] * r->input[AJ_FL][k][1] + lin->b[AJ_EXT] * r->input[AJ_EXT][k][1]);
-  return gsl_complex_div (num, den);
+  double dr = lin->k - lin->inertia * kw * kw, di = lin->c * kw, dd = dr * dr + di * di;
+  double nr = lin->b[AJ_FL] * r->input[AJ_FL][k][0] + lin->b[AJ_EXT] * r->input[AJ_EXT][k][0];
+  double ni = lin->b[AJ_FL] * r->input[AJ_FL][k][1] + lin->b[AJ_EXT] * r->input[AJ_EXT][k][1];
+  /* num / den without hypot: dd cannot overflow for a valid model */
+  return gsl_complex_rect ((nr * dr + ni * di) / dd, (ni * dr - nr * di) / dd);
 }
 
 /* X_n (x = Re sum X_n e^{i n tau}) from a DFT coefficient. */
@@ -131,17 +144,18 @@ aj_response_setup (aj_response *r, const aj_params *p)
   r->a_eff = p->amplitude > 0 ? p->amplitude : LIMIT_AMPLITUDE;
   r->scale = p->amplitude > 0 ? 1 : 0;
 
-  /* Clipped inputs u_i(tau) = sigma(A_i) - sigma(A_i*) over one period. */
+  /* Clipped inputs u_i(tau) = sigma(A_i) - sigma(A_i*) over one period;
+     every drive is affine in s = sin tau: A_i = alpha_i + beta_i s. */
   size_t n = r->n, nh = n / 2 + 1;
-  double u0[2] = { aj_clip (p->op_fl), aj_clip (p->op_ext) };
+  double u0[2] = { aj_clip (p->op_fl), aj_clip (p->op_ext) }, A0[2], A1[2];
+  aj__drive_at_sine (p, r->a_eff, 0, A0);
+  aj__drive_at_sine (p, r->a_eff, 1, A1);
   for (int i = 0; i < 2; i++)
     {
+      double alpha = A0[i], beta = A1[i] - A0[i];
       for (size_t j = 0; j < n; j++)
-        {
-          double A[2];
-          aj__drive_at_phase (p, r->a_eff, AJ_TWO_PI * (double) j / (double) n, A);
-          r->signal[j] = aj_clip (A[i]) - u0[i];
-        }
+        r->u[i][j] = aj_clip (alpha + beta * r->sine[j]) - u0[i];
+      memcpy (r->signal, r->u[i], n * sizeof *r->signal);
       fftw_execute (r->forward);
       for (size_t k = 0; k < nh; k++)
         r->input[i][k][0] = r->spec[k][0], r->input[i][k][1] = r->spec[k][1];
@@ -156,12 +170,7 @@ aj_response_setup (aj_response *r, const aj_params *p)
   if (aj_linear_at (&rigid, &rl) == AJ_OK && (rl.b[0] != 0 || rl.b[1] != 0))
     {
       for (size_t j = 0; j < n; j++)
-        {
-          double A[2];
-          aj__drive_at_phase (p, r->a_eff, AJ_TWO_PI * (double) j / (double) n, A);
-          r->signal[j] = (rl.b[AJ_FL] * (aj_clip (A[AJ_FL]) - u0[AJ_FL])
-                          + rl.b[AJ_EXT] * (aj_clip (A[AJ_EXT]) - u0[AJ_EXT])) / rl.k;
-        }
+        r->signal[j] = (rl.b[AJ_FL] * r->u[AJ_FL][j] + rl.b[AJ_EXT] * r->u[AJ_EXT][j]) / rl.k;
       r->p_rigid_eff = p2p_sampled (r->signal, n);
     }
   r->ready = 1;
@@ -280,13 +289,19 @@ aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM])
   /* theta(tau) = Re sum X_k e^{i k tau} at tau = phase (t = 0), and its
      time derivative, w Re sum i k X_k e^{i k tau}. */
   double w = AJ_TWO_PI * freq, tau = r->p.phase, theta = 0, omega = 0;
-  for (size_t k = 0; k < r->n / 2; k++)
+  double c1 = cos (tau), s1 = sin (tau), c = 1, s = 0;
+  /* A start, not a measurement: the first harmonics carry it (theta's fall
+     off as n^-2 or faster). */
+  size_t nk = r->n / 2 < ORBIT_HARMONICS ? r->n / 2 : ORBIT_HARMONICS;
+  for (size_t k = 0; k < nk; k++)
     {
       gsl_complex y = theta_dft (r, k, w);
       gsl_complex x = coefficient (GSL_REAL (y), GSL_IMAG (y), k, r->n);
-      double c = cos ((double) k * tau), s = sin ((double) k * tau);
       theta += GSL_REAL (x) * c - GSL_IMAG (x) * s;
       omega += (double) k * w * (-GSL_REAL (x) * s - GSL_IMAG (x) * c);
+      /* e^{i (k+1) tau} by rotation; the drift over n/2 terms is ~n eps */
+      double cn = c * c1 - s * s1;
+      s = s * c1 + c * s1, c = cn;
     }
   y0[0] = r->lin.theta_star + theta * r->scale;
   y0[1] = omega * r->scale;

@@ -29,7 +29,7 @@ aj_steady_options_default (aj_steady_options *o, const aj_params *p)
   *o = (aj_steady_options) { .freq = p->freq, .phase = p->phase,
                              .reference = p->theta_rest, .tol = 1e-9, .atol = 1e-15,
                              .max_periods = 20000, .samples = 256, .nharm = 8,
-                             .method = AJ_STEADY_AUTO, .floquet = 0 };
+                             .method = AJ_STEADY_AUTO, .floquet = 0, .decay = 0 };
 }
 
 aj_steady_ws *
@@ -143,22 +143,6 @@ measure_step (aj_sim *s, const aj_sim_segment *seg, void *data)
   return 0;
 }
 
-/* The range of theta over one period, from the step ends. */
-typedef struct
-{
-  double lo, hi;
-} range;
-
-static int
-range_step (aj_sim *s, const aj_sim_segment *seg, void *data)
-{
-  (void) s;
-  range *r = data;
-  r->lo = fmin (r->lo, seg->y1[0]);
-  r->hi = fmax (r->hi, seg->y1[0]);
-  return 0;
-}
-
 /* Eigenvalues of the 2 x 2 monodromy matrix. */
 static void
 multipliers (const double m[4], aj_steady *out)
@@ -202,7 +186,8 @@ residual (const steady_setup *ss, const double y0[], const double y1[], double *
    *RATE the contraction per period they showed (for the automatic choice). */
 static int
 integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
-           unsigned long stop_after, aj_steady *out, double *rate, int *converged)
+           unsigned long stop_after, aj_steady *out, double *rate, int *converged,
+           period_measure *m, double prior)
 {
   double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], d_prev = NAN, turns = 0;
   unsigned long k, limit = stop_after ? stop_after : o->max_periods;
@@ -213,8 +198,13 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
   double lowest = prev[0], highest = prev[0];
   for (k = 1; k <= limit && !*converged; k++)
     {
-      range span = { prev[0], prev[0] };
-      if ((status = aj_sim_run (s, t_start + (double) k * ss->period, range_step, &span)))
+      /* Every period is measured as it goes: the one that converges is the
+         steady period, so no further period is needed. */
+      *m = (period_measure) { m->w, aj_sim_time (s), ss->period, 1, prev[0], prev[0], 0 };
+      m->w->theta[0] = prev[0];
+      out->t0 = m->t0;
+      out->y0[0] = prev[0], out->y0[1] = prev[1];
+      if ((status = aj_sim_run (s, t_start + (double) k * ss->period, measure_step, m)))
         return status;
       aj_sim_state (s, y);
       lowest = fmin (lowest, y[0]);
@@ -230,7 +220,9 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
           left = d * fmax (1, r / (1 - r));
           *rate = r;
         }
-      double tol = ss->rel * (span.hi - span.lo) + ss->atol;
+      else if (k == 1 && prior < 0.01)
+        left = d;         /* a known fast contraction: this period settled */
+      double tol = ss->rel * (m->max - m->min) + ss->atol;
       *converged = d <= 1e-3 * tol || left <= tol;
       d_prev = d;
       prev[0] = y[0], prev[1] = y[1];
@@ -299,7 +291,8 @@ shoot (aj_sim *s, const steady_setup *ss, aj_steady *out, int *found)
 int
 aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady *out)
 {
-  if (!(isfinite (o->freq) && o->freq > 0 && o->tol > 0 && o->atol >= 0 && o->max_periods > 0)
+  if (!(isfinite (o->freq) && o->freq > 0 && o->tol > 0 && o->atol >= 0 && o->max_periods > 0
+        && o->decay >= 0 && isfinite (o->decay))
       || o->nharm < 1 || o->nharm > AJ_MAX_HARMONICS || 2 * o->nharm >= w->n
       || o->samples != w->n || (unsigned) o->method > AJ_STEADY_SHOOTING)
     AJ_FAIL (GSL_EINVAL);
@@ -313,6 +306,18 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
                       fmax (o->tol, aj__sim_rtol (s)), o->atol };
   int status, converged = 0, found = 0;
   double rate = NAN;
+  period_measure m = { w, 0, 1 / o->freq, 1, 0, 0, 0 };
+  /* With the linear decay rate known: let a transient that dies well
+     within a period die first (its phase does not matter: harmonics are
+     quoted relative to the drive whatever the start), and know the
+     contraction per period in advance. */
+  double prior = o->decay > 0 ? exp (-o->decay * ss.period) : 1;
+  if (o->decay > 0 && o->method != AJ_STEADY_SHOOTING)
+    {
+      double settle = log (1 / ss.rel) / o->decay;
+      if (settle < ss.period && (status = aj_sim_run (s, aj_sim_time (s) + settle, NULL, NULL)))
+        return status;
+    }
   out->periods = 0;
   out->newton = 0;
   out->shot = 0;
@@ -326,7 +331,7 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
     {
       /* Two periods show the contraction; shoot when many more would be
          needed to reach the tolerance. */
-      if ((status = integrate (s, &ss, o, 2, out, &rate, &converged)))
+      if (prior < 0.2 && (status = integrate (s, &ss, o, 2, out, &rate, &converged, &m, prior)))
         return status;
       if (!converged && !(rate < 0.2))
         if ((status = shoot (s, &ss, out, &found)))
@@ -338,27 +343,28 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
         return status;
     }
   if (!converged && !found)
-    if ((status = integrate (s, &ss, o, 0, out, &rate, &converged)))
+    if ((status = integrate (s, &ss, o, 0, out, &rate, &converged, &m, prior)))
       return status;
   if (!found && o->floquet)
     {
-      double y[AJ_DIM], yT[AJ_DIM], m[4], lo, hi;
-      aj_sim_state (s, y);
-      if ((status = aj__sim_period_map (s, aj_sim_time (s), ss.period, y, yT, m, &lo, &hi)))
+      /* The multipliers of the orbit integration converged to. */
+      double yT[AJ_DIM], mono[4], lo, hi;
+      if ((status = aj__sim_period_map (s, out->t0, ss.period, out->y0, yT, mono, &lo, &hi)))
         return status;
-      multipliers (m, out);
+      multipliers (mono, out);
     }
-
-  /* Measure one more period. */
-  double y[AJ_DIM];
-  aj_sim_state (s, y);
-  period_measure m = { w, aj_sim_time (s), ss.period, 1, y[0], y[0], 0 };
-  out->t0 = m.t0;
-  out->y0[0] = y[0], out->y0[1] = y[1];
-  w->theta[0] = y[0];
-  status = aj_sim_run (s, m.t0 + ss.period, measure_step, &m);
-  if (status)
-    return status;
+  if (found)
+    {
+      /* Shooting put the simulation on the orbit: measure one period. */
+      double y[AJ_DIM];
+      aj_sim_state (s, y);
+      m = (period_measure) { w, aj_sim_time (s), ss.period, 1, y[0], y[0], 0 };
+      out->t0 = m.t0;
+      out->y0[0] = y[0], out->y0[1] = y[1];
+      w->theta[0] = y[0];
+      if ((status = aj_sim_run (s, m.t0 + ss.period, measure_step, &m)))
+        return status;
+    }
   if (m.next != w->n)
     AJ_FAIL (GSL_ESANITY);
   if ((status = aj_spectrum_harmonics (w->sp, w->theta, o->nharm, out->h)))

@@ -108,6 +108,7 @@ main (void)
   double y0[2];
   aj_response_orbit_start (r, p.freq, y0);
   aj_steady_options_default (&o, &p);
+  o.decay = aj_linear_decay (aj_response_linear (r));
   aj_sim_reset (s, 0, y0);
   aj_steady_state (s, w, &o, &st);
   ok (c1.values[(1 * 3 + 2) * 2] == st.p2p, "p2p at (2, 1) equals aj_steady_state");
