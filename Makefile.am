@@ -70,7 +70,8 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 # ----------------------------------------------------------------- examples
 dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/paper/style.gp \
 	examples/paper/fig2.gp examples/paper/fig3.gp examples/paper/fig4.gp
-dist_noinst_SCRIPTS = examples/sweep.sh examples/paper/render.sh examples/paper/claims.sh
+dist_noinst_SCRIPTS = examples/sweep.sh examples/paper/render.sh examples/paper/claims.sh \
+	bench/run.sh
 EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md
 
 # The installed library, headers and pkg-config file, used as a user would.
@@ -95,3 +96,8 @@ figures: all
 	N=$(N) AJ_BIN=$(abs_top_builddir)/bin $(SHELL) $(top_srcdir)/examples/paper/render.sh out/paper
 	cp out/paper/fig2.png out/paper/fig3.png out/paper/fig4.png $(top_srcdir)/doc/
 .PHONY: figures
+
+# The speed benchmark (bench/run.sh): prints the table the README records.
+bench: all
+	AJ_BIN=$(abs_top_builddir)/bin $(SHELL) $(top_srcdir)/bench/run.sh
+.PHONY: bench

@@ -266,14 +266,6 @@ shoot (aj_sim *s, const steady_setup *ss, aj_steady *out, int *found)
         }
       err_best = err;
       best[0] = y[0], best[1] = y[1];
-      if (err <= ss->rel * (hi - lo) + ss->atol)
-        {
-          multipliers (m, out);
-          out->turns = turns;
-          out->shot = 1;
-          *found = 1;
-          return aj__sim_restart (s, t0, y);
-        }
       /* (M - I) step = -(P(y) - y), with whole turns taken out of theta. */
       double r0 = yT[0] - y[0] - turns * AJ_TWO_PI, r1 = yT[1] - y[1];
       double a = m[0] - 1, b = m[1], c = m[2], dd = m[3] - 1, det = a * dd - b * c;
@@ -283,6 +275,17 @@ shoot (aj_sim *s, const steady_setup *ss, aj_steady *out, int *found)
       step[1] = -(-c * r0 + a * r1) / det;
       lambda = 1;
       y[0] += step[0], y[1] += step[1];
+      /* The step, not the residual, measures the distance to the orbit: the
+         residual understates it by 1 / (1 - mu) when a multiplier mu is
+         near 1.  After a small step Newton's error is its square. */
+      if (fmax (fabs (step[0]), fabs (step[1]) / ss->w) <= ss->rel * (hi - lo) + ss->atol)
+        {
+          multipliers (m, out);
+          out->turns = turns;
+          out->shot = 1;
+          *found = 1;
+          return aj__sim_restart (s, t0, y);
+        }
     }
   /* Newton failed: fall back from the best point it saw. */
   return aj__sim_restart (s, t0, best);

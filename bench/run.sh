@@ -1,0 +1,78 @@
+#!/bin/sh
+# bench/run.sh: the cost of periodic steady states, for each method side by
+# side, on fixed workloads (make bench; not part of make check).
+#   bench/run.sh            AJ_BIN: the tools' directory; N: grid side (100)
+# For each workload and method it prints wall time, points per second, ODE
+# right-hand-side evaluations and periods per point, and the largest p2p
+# error against a tight-tolerance run (rtol 1e-12) of the same points, and
+# how many points are off by more than 1e-3 deg; failed counts points with
+# no steady state (nan) in either run.
+# Methods: plain integration from rest (the baseline), integration from the
+# linear orbit, shooting, and auto (the default).  ACC is the accuracy asked
+# (1e-3 deg, the targets').  Then: two threads against one, and the peak
+# memory of a 1000 x 1000 map.
+set -eu
+bin=${AJ_BIN:+$AJ_BIN/}
+N=${N:-100}
+ACC=${ACC:-1e-3}
+MAXP=2000
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/aj-bench.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+now () { date +%s.%N; }
+
+echo "# asymjoint benchmark: $(nproc) cores, $(uname -m), N = $N, accuracy $ACC deg, max periods $MAXP"
+echo "# $(${bin}aj-map --version)"
+printf '%-8s %-20s %7s %9s %9s %10s %11s %8s %6s\n' workload method wall_s points/s evals/pt periods/pt max_err_deg over_1e-3 failed
+
+workload () {   # NAME then aj-map axes and options
+  name=$1; shift
+  for m in "integrate rest" "integrate orbit" "shooting orbit" "auto orbit"; do
+    method=${m% *} start=${m#* }
+    # the reference: the same method and start at rtol 1e-12 (where orbits
+    # coexist, a method's error is measured against its own attractor)
+    "${bin}aj-map" --quiet "$@" --metric p2p --method "$method" --start "$start" \
+      --rtol 1e-12 --atol 1e-15 --max-periods $MAXP -o "$tmp/ref" 2> /dev/null
+    t0=$(now)
+    "${bin}aj-map" --quiet "$@" --metric p2p,evals,periods --method "$method" --start "$start" \
+      --accuracy "$ACC" --max-periods $MAXP -o "$tmp/run" 2> /dev/null
+    t1=$(now)
+    grep -v '^#' "$tmp/ref" | grep . > "$tmp/ref.rows"
+    grep -v '^#' "$tmp/run" | grep . > "$tmp/run.rows"
+    paste "$tmp/run.rows" "$tmp/ref.rows" | awk -v name="$name" -v m="$method from $start" -v t="$(echo "$t1 - $t0" | bc)" '
+      { n++; if ($3 != "nan" && $8 != "nan") { d = $3 - $8; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++ }
+        else failed++
+        if ($4 != "nan") { e += $4; p += $5; k++ } }
+      END { printf "%-8s %-20s %7.2f %9.0f %9.0f %10.2f %11.2g %8d %6d\n", name, m, t, n / t, e / k, p / k, err, over, failed }'
+  done
+}
+
+workload fig3b --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --freq 1
+workload fig3d --x eta_p:1e-2:1e3:$N --y freq:1e-2:1e2:$N --eta-a 1000
+workload fig4a --x mu_m:1e-2:1e2:$N --y freq:1e-2:1e2:$N --eta-eff 1000
+
+# A 40-point frequency sweep (aj-sweep), default parameters.
+for method in integrate shooting auto; do
+  "${bin}aj-sweep" --quiet --points 40 --method $method --rtol 1e-12 --atol 1e-15 \
+    --max-periods $MAXP -o "$tmp/sref" 2> /dev/null
+  t0=$(now)
+  "${bin}aj-sweep" --quiet --points 40 --method $method --accuracy "$ACC" --max-periods $MAXP -o "$tmp/srun" 2> /dev/null
+  t1=$(now)
+  paste "$tmp/srun" "$tmp/sref" | awk -v m="$method" -v t="$(echo "$t1 - $t0" | bc)" '
+    !/^#/ { n++; d = $2 - $22; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++; p += $18 }
+    END { printf "%-8s %-20s %7.2f %9.0f %9s %10.2f %11.2g %8d %6d\n", "sweep40", m, t, n / t, "-", p / n, err, over, 0 }'
+done
+
+# Threads: the same map on one and on two threads.
+for t in 1 2; do
+  t0=$(now)
+  "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" --threads $t -o /dev/null
+  t1=$(now)
+  echo "$t $(echo "$t1 - $t0" | bc)"
+done | awk '{ w[$1] = $2 } END { printf "# threads: fig3b on 1 thread %.2f s, on 2 threads %.2f s: speed-up %.2fx\n", w[1], w[2], w[1] / w[2] }'
+
+# Memory: a 1000 x 1000 map (linear metric, so it finishes in a minute).
+if [ -x /usr/bin/time ]; then
+  /usr/bin/time -f "%M" -o "$tmp/rss" "${bin}aj-map" --quiet --x eta_a:1:1e4:1000 \
+    --y eta_p:1e-2:1e3:1000 --metric lin_p2p -o /dev/null
+  echo "# peak memory of a 1000 x 1000 aj-map: $(awk '{ printf "%.1f MB", $1 / 1024 }' "$tmp/rss")"
+fi
