@@ -5,8 +5,11 @@
 # For each workload and method it prints wall time, points per second, ODE
 # right-hand-side evaluations and periods per point, and the largest p2p
 # error against a tight-tolerance run (rtol 1e-12) of the same points, and
-# how many points are off by more than 1e-3 deg; failed counts points with
-# no steady state (nan) in either run.
+# how many points are off by more than 1e-3 deg.  Near resonance with weak
+# passive stiffness the joint has coexisting attractors (one folded past
+# full flexion), and two tolerances can settle on different ones: such
+# points (bias differing by more than 1 deg) are counted as "other", not as
+# errors; failed counts points with no steady state (nan) in either run.
 # Methods: plain integration from rest (the baseline), integration from the
 # linear orbit, shooting, and auto (the default).  ACC is the accuracy asked
 # (1e-3 deg, the targets').  Then: two threads against one, and the peak
@@ -22,7 +25,7 @@ now () { date +%s.%N; }
 
 echo "# asymjoint benchmark: $(nproc) cores, $(uname -m), N = $N, accuracy $ACC deg, max periods $MAXP"
 echo "# $(${bin}aj-map --version)"
-printf '%-8s %-20s %7s %9s %9s %10s %11s %8s %6s\n' workload method wall_s points/s evals/pt periods/pt max_err_deg over_1e-3 failed
+printf '%-8s %-20s %7s %9s %9s %10s %11s %8s %6s %6s\n' workload method wall_s points/s evals/pt periods/pt max_err_deg over_1e-3 other failed
 
 workload () {   # NAME then aj-map axes and options
   name=$1; shift
@@ -30,19 +33,24 @@ workload () {   # NAME then aj-map axes and options
     method=${m% *} start=${m#* }
     # the reference: the same method and start at rtol 1e-12 (where orbits
     # coexist, a method's error is measured against its own attractor)
-    "${bin}aj-map" --quiet "$@" --metric p2p --method "$method" --start "$start" \
+    "${bin}aj-map" --quiet "$@" --metric p2p,bias --method "$method" --start "$start" \
       --rtol 1e-12 --atol 1e-15 --max-periods $MAXP -o "$tmp/ref" 2> /dev/null
     t0=$(now)
-    "${bin}aj-map" --quiet "$@" --metric p2p,evals,periods --method "$method" --start "$start" \
+    "${bin}aj-map" --quiet "$@" --metric p2p,evals,periods,bias --method "$method" --start "$start" \
       --accuracy "$ACC" --max-periods $MAXP -o "$tmp/run" 2> /dev/null
     t1=$(now)
     grep -v '^#' "$tmp/ref" | grep . > "$tmp/ref.rows"
     grep -v '^#' "$tmp/run" | grep . > "$tmp/run.rows"
     paste "$tmp/run.rows" "$tmp/ref.rows" | awk -v name="$name" -v m="$method from $start" -v t="$(echo "$t1 - $t0" | bc)" '
-      { n++; if ($3 != "nan" && $8 != "nan") { d = $3 - $8; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++ }
-        else failed++
+      # run: x y p2p evals periods bias; ref: x y p2p bias
+      { n++
+        if ($3 == "nan" || $9 == "nan") failed++
+        else
+          { b = $6 - $10; if (b < 0) b = -b
+            if (b > 1) other++          # the runs settled on different attractors
+            else { d = $3 - $9; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++ } }
         if ($4 != "nan") { e += $4; p += $5; k++ } }
-      END { printf "%-8s %-20s %7.2f %9.0f %9.0f %10.2f %11.2g %8d %6d\n", name, m, t, n / t, e / k, p / k, err, over, failed }'
+      END { printf "%-8s %-20s %7.2f %9.0f %9.0f %10.2f %11.2g %8d %6d %6d\n", name, m, t, n / t, e / k, p / k, err, over, other, failed }'
   done
 }
 
@@ -59,7 +67,7 @@ for method in integrate shooting auto; do
   t1=$(now)
   paste "$tmp/srun" "$tmp/sref" | awk -v m="$method" -v t="$(echo "$t1 - $t0" | bc)" '
     !/^#/ { n++; d = $2 - $22; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++; p += $18 }
-    END { printf "%-8s %-20s %7.2f %9.0f %9s %10.2f %11.2g %8d %6d\n", "sweep40", m, t, n / t, "-", p / n, err, over, 0 }'
+    END { printf "%-8s %-20s %7.2f %9.0f %9s %10.2f %11.2g %8d %6d %6d\n", "sweep40", m, t, n / t, "-", p / n, err, over, 0, 0 }'
 done
 
 # Threads: the same map on one and on two threads.

@@ -114,7 +114,7 @@ main (int argc, char **argv)
       }
   aj_cli_ready (&cli, argc, argv);
 
-  aj_response *r = aj_response_alloc (4096);
+  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   if (r == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
   int status = aj_response_setup (r, &cli.p);

@@ -43,7 +43,7 @@ main (int argc, char **argv)
       usage (AJ_EXIT_USAGE);
   aj_cli_ready (&cli, argc, argv);
 
-  aj_response *r = aj_response_alloc (4096);
+  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   aj_summary s;
   if (r == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");

@@ -80,7 +80,7 @@ main (int argc, char **argv)
   aj_steady_options so;
   aj_cli_steady_options (&cli, &p, &so);
   so.floquet = 1;
-  aj_response *r = aj_response_alloc (4096);
+  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   aj_sim *sim = aj_sim_alloc (&p, &cli.sim);
   aj_steady_ws *ws = aj_steady_ws_alloc (so.samples);
   aj_harmonic lin_h[AJ_MAX_HARMONICS + 1];

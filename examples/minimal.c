@@ -10,7 +10,7 @@ main (void)
   aj_params p;
   aj_summary s;
   aj_params_default (&p);
-  aj_response *r = aj_response_alloc (4096);
+  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   int status = r ? aj_summary_eval (r, &p, &s) : -1;
   if (status != AJ_OK)
     {

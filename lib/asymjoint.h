@@ -239,7 +239,9 @@ double aj_spectrum_thd (const aj_harmonic h[], size_t nharm);
 typedef struct aj_response aj_response;
 
 /* A workspace sampling one period at N points (N >= 64, a power of two is
-   fastest; 4096 resolves p2p of clipped drives to about 1e-7 relative). */
+   fastest).  The DFT of a clipped (kinked) drive aliases by about 2/N^2:
+   AJ_RESPONSE_SAMPLES, what the tools and grids use, gives 5e-7 relative. */
+#define AJ_RESPONSE_SAMPLES 2048
 aj_response *aj_response_alloc (size_t n);
 void aj_response_free (aj_response *r);
 

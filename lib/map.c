@@ -197,7 +197,7 @@ point_ws_alloc (point_ws *w, const aj_map_spec *m, const aj_params *base)
 {
 #pragma omp critical (aj_fftw_planner)
   {
-    w->resp = aj_response_alloc (4096);
+    w->resp = aj_response_alloc (AJ_RESPONSE_SAMPLES);
     w->steady = aj_steady_ws_alloc (m->steady.samples);
   }
   w->sim = aj_sim_alloc (base, &m->sim);

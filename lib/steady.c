@@ -189,7 +189,7 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
            unsigned long stop_after, aj_steady *out, double *rate, int *converged,
            period_measure *m, double prior)
 {
-  double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], d_prev = NAN, turns = 0;
+  double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], d_prev = NAN, d_prev2 = NAN, turns = 0;
   unsigned long k, limit = stop_after ? stop_after : o->max_periods;
   int status;
   *converged = 0;
@@ -216,14 +216,19 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
       double left = INFINITY;
       if (k >= 2 && d_prev > 0 && d < d_prev)
         {
+          /* Complex multipliers make the residual oscillate, so one small
+             ratio can be luck: take the larger of the last two. */
           double r = d / d_prev;
-          left = d * fmax (1, r / (1 - r));
+          if (k >= 3 && d_prev2 > 0)
+            r = fmax (r, d_prev / d_prev2);
+          left = r < 1 ? d * fmax (1, r / (1 - r)) : INFINITY;
           *rate = r;
         }
       else if (k == 1 && prior < 0.01)
         left = d;         /* a known fast contraction: this period settled */
       double tol = ss->rel * (m->max - m->min) + ss->atol;
       *converged = d <= 1e-3 * tol || left <= tol;
+      d_prev2 = d_prev;
       d_prev = d;
       prev[0] = y[0], prev[1] = y[1];
     }

@@ -66,6 +66,22 @@ else
   skip "gnuplot reads the grid" "gnuplot not found"
 fi
 
+# --accuracy is honoured: the p2p error against rtol 1e-12 stays below it,
+# on points of each benchmark workload, for every method.
+bad=0
+for spec in "--x eta_a:1:1e4:4 --y eta_p:1e-2:1e3:4" "--x eta_p:1e-2:1e3:4 --y freq:0.05:60:4" \
+            "--x mu_m:0.05:20:4 --y freq:0.05:5:4 --eta-eff 1000"; do
+  for method in integrate shooting auto; do
+    # shellcheck disable=SC2086
+    "$BIN/aj-map" --quiet $spec --method $method --accuracy 1e-3 -o "$TMP/acc" 2> /dev/null
+    # shellcheck disable=SC2086
+    "$BIN/aj-map" --quiet $spec --method $method --rtol 1e-12 --atol 1e-15 -o "$TMP/tight" 2> /dev/null
+    paste "$TMP/acc" "$TMP/tight" | awk '!/^#/ && NF { d = $3 - $6; if (d < 0) d = -d; if (d > 1e-3 || $3 == "nan") bad++ }
+      END { exit bad > 0 }' || { bad=$((bad + 1)); diag "$spec --method $method"; }
+  done
+done
+ok $bad "--accuracy 1e-3: every point within 1e-3 deg of the rtol 1e-12 run, every method"
+
 # A failed point is nan, reported; the rest are kept.
 run aj-map --x freq:1:100:3 --y eta_p:1:1:1 --max-periods 3 --method integrate
 ok $(( status != 0 || $(grep -c ' nan$' "$TMP/out") < 1 || $(grep -c '^aj-map: freq = ' "$TMP/err") < 1 )) \

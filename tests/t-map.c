@@ -93,7 +93,7 @@ main (void)
   ok (memcmp (c1.values, c2.values, 18 * sizeof (double)) == 0, "the same numbers to the bit");
 
   /* Each point equals a direct evaluation. */
-  aj_response *r = aj_response_alloc (4096);
+  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   aj_response_point lp;
   aj_map_params (&m, &base, 2, 1, &p);
   aj_response_setup (r, &p);
