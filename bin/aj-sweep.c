@@ -20,9 +20,9 @@ usage (int status)
   if (status != AJ_EXIT_OK)
     aj_cli_usage_error (&cli, "bad usage");
   printf ("Usage: %s [OPTION]...\n"
-          "For each frequency, integrate the full model from the operating point\n"
-          "(theta*, 0) to its periodic steady state, measure one period, and print\n"
-          "it beside the linear prediction for the same drive:\n"
+          "For each frequency, find the full model's periodic steady state (from\n"
+          "the linear prediction's orbit), measure one period, and print it beside\n"
+          "the linear prediction for the same drive:\n"
           "  freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd\n"
           "  lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg\n"
           "  lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet\n"
