@@ -21,6 +21,16 @@ AS_IF([test "x$GCC" = xyes],
       [AJ_CFLAGS="-std=c11 -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes"])
 AC_SUBST([AJ_CFLAGS])
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for the library, tools and
+# tests (run make check with UBSAN_OPTIONS=halt_on_error=1 so that undefined
+# behaviour fails a test).
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with -fsanitize=address,undefined])],
+  [], [enable_sanitizers=no])
+AS_IF([test "x$enable_sanitizers" = xyes],
+  [AJ_CFLAGS="$AJ_CFLAGS -fsanitize=address,undefined -fno-omit-frame-pointer"
+   LDFLAGS="$LDFLAGS -fsanitize=address,undefined"])
+
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
   [AC_MSG_ERROR([GSL >= 2.5 not found: on Debian, apt-get install libgsl-dev])])
 PKG_CHECK_MODULES([FFTW3], [fftw3 >= 3.3], [],
