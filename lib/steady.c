@@ -339,7 +339,8 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
     {
       /* Two periods show the contraction; shoot when many more would be
          needed to reach the tolerance. */
-      if (prior < 0.2 && (status = integrate (s, &ss, o, 2, out, &rate, &converged, &m, prior)))
+      if ((o->decay == 0 || prior < 0.2)
+          && (status = integrate (s, &ss, o, 2, out, &rate, &converged, &m, prior)))
         return status;
       if (!converged && !(rate < 0.2))
         if ((status = shoot (s, &ss, out, &found)))
