@@ -52,9 +52,10 @@ compare (const void *a, const void *b)
 }
 
 /* The frequency grid: log-spaced, and with an automatic range, points
-   across a lightly damped resonance so that the peak is resolved. */
+   across a lightly damped resonance (at FR, NaN when there is none) so
+   that the peak is resolved. */
 static double *
-frequency_grid (const aj_linear *lin, double fmin, double fmax, long points,
+frequency_grid (const aj_linear *lin, double fr, double fmin, double fmax, long points,
                 int automatic, size_t *count)
 {
   double *f = malloc ((points + RESONANCE_POINTS + 1) * sizeof *f);
@@ -64,10 +65,8 @@ frequency_grid (const aj_linear *lin, double fmin, double fmax, long points,
   for (long i = 0; i < points; i++)
     f[n++] = points == 1 ? fmin
              : fmin * pow (fmax / fmin, (double) i / (double) (points - 1));
-  if (automatic && lin->zeta < 1 / sqrt (2.0))
+  if (automatic && !isnan (fr))
     {
-      double fr = sqrt (lin->k / lin->inertia
-                        - lin->c * lin->c / (2 * lin->inertia * lin->inertia)) / (2 * PI);
       double half = 4 * lin->zeta * fr;
       f[n++] = fr;
       for (int i = 0; i < RESONANCE_POINTS; i++)
@@ -117,7 +116,8 @@ main (int argc, char **argv)
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   if (r == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
-  int status = aj_response_setup (r, &cli.p);
+  aj_summary summary;
+  int status = aj_summary_eval (r, &cli.p, &summary);
   if (status)
     aj_cli_die (&cli, status, "linearising");
   const aj_linear *lin = aj_response_linear (r);
@@ -132,7 +132,7 @@ main (int argc, char **argv)
     aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
 
   size_t n;
-  double *freq = frequency_grid (lin, fmin, fmax, points, automatic, &n);
+  double *freq = frequency_grid (lin, summary.resonance_freq, fmin, fmax, points, automatic, &n);
   if (freq == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
 

@@ -406,9 +406,11 @@ typedef struct
                                sin (n (w t + phase)) */
   double reference;         /* angle that ext, fl and bias are measured from */
   double tol;               /* period-map convergence, relative to the
-                               motion's peak-to-peak (1e-9): on theta and
-                               omega / w, with the remaining transient
-                               extrapolated from the contraction per period */
+                               motion's peak-to-peak (1e-9, and never
+                               tighter than the simulation's rtol): on theta
+                               and omega / w, with the remaining transient
+                               extrapolated from the contraction per period,
+                               or on the Newton step when shooting */
   double atol;              /* and an absolute floor, rad (1e-15) */
   unsigned long max_periods;/* periods integrated before giving up (20000) */
   size_t samples;           /* samples per measured period for FFTW (256) */

@@ -223,8 +223,7 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
   int want_floquet = wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_FLOQUET);
   int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO)
                 || wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_EVALS);
-  int need_lin = need_nl || wants (m, AJ_METRIC_NL_RATIO, AJ_METRIC_NL_RATIO)
-                 || wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME);
+  int need_lin = need_nl || wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME);
   int status;
   for (int k = 0; k < AJ_NMETRICS; k++)
     v[k] = NAN;

@@ -121,7 +121,6 @@ typedef struct
   double k, J;              /* for the energy bound of settle */
   aj_relax_criterion criterion;
   double last_down;         /* the latest time |x| fell through the band */
-  int status;
 } relax_events;
 
 static double
@@ -184,7 +183,7 @@ relax_step (aj_sim *s, const aj_sim_segment *seg, void *data)
       {
         int status = crossing (s, seg, tp[i], tp[i + 1], ev, &ev->last_down);
         if (status)
-          return ev->status = status;
+          return status;
         if (ev->criterion == AJ_RELAX_FIRST)
           return STOP;
       }
@@ -224,7 +223,7 @@ aj_relax_run (aj_sim *s, const aj_params *p, const aj_relax_options *o,
   if ((status = aj_sim_reset (s, 0, y0)))
     return status;
   relax_events ev = { lin.theta_star, fabs (o->theta_dev) * BAND, lin.k, q.inertia,
-                      o->criterion, NAN, 0 };
+                      o->criterion, NAN };
   status = aj_sim_run (s, o->max_time, relax_step, &ev);
   if (status == STOP)
     {

@@ -67,8 +67,18 @@ typedef struct
   double t0, period;
   size_t next;
   double max, min;
-  int status;
 } period_measure;
+
+/* Start measuring the period that begins now, at state Y. */
+static void
+start_period (period_measure *m, aj_sim *s, double period, const double y[AJ_DIM],
+              aj_steady *out)
+{
+  *m = (period_measure) { m->w, aj_sim_time (s), period, 1, y[0], y[0] };
+  m->w->theta[0] = y[0];
+  out->t0 = m->t0;
+  out->y0[0] = y[0], out->y0[1] = y[1];
+}
 
 /* Interpolated omega at fraction x of the segment. */
 static double
@@ -130,7 +140,7 @@ measure_step (aj_sim *s, const aj_sim_segment *seg, void *data)
       double theta;
       int status = refine (s, seg, tp[i], tp[i + 1], &theta);
       if (status)
-        return m->status = status;
+        return status;
       if (is_max && theta > m->max)
         m->max = theta;
       if (is_min && theta < m->min)
@@ -200,10 +210,7 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
     {
       /* Every period is measured as it goes: the one that converges is the
          steady period, so no further period is needed. */
-      *m = (period_measure) { m->w, aj_sim_time (s), ss->period, 1, prev[0], prev[0], 0 };
-      m->w->theta[0] = prev[0];
-      out->t0 = m->t0;
-      out->y0[0] = prev[0], out->y0[1] = prev[1];
+      start_period (m, s, ss->period, prev, out);
       if ((status = aj_sim_run (s, t_start + (double) k * ss->period, measure_step, m)))
         return status;
       aj_sim_state (s, y);
@@ -305,8 +312,9 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
       || o->samples != w->n || (unsigned) o->method > AJ_STEADY_SHOOTING)
     AJ_FAIL (GSL_EINVAL);
   const aj_params *p = aj__sim_params (s);
-  /* Never ask the period map for more than the integrator delivers: a
-     period of steps at rtol leaves errors of a few rtol. */
+  /* The period map's tolerance is never tighter than the integrator's
+     rtol: a period of steps leaves errors of about rtol, and a tighter
+     target is never met (it ran to the step cap). */
   steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq,
                       /* Without passive stiffness the model is 2 pi periodic in theta,
                          and a periodic state may advance by whole turns each period. */
@@ -314,7 +322,7 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
                       fmax (o->tol, aj__sim_rtol (s)), o->atol };
   int status, converged = 0, found = 0;
   double rate = NAN;
-  period_measure m = { w, 0, 1 / o->freq, 1, 0, 0, 0 };
+  period_measure m = { w, 0, 1 / o->freq, 1, 0, 0 };
   /* With the linear decay rate known: let a transient that dies well
      within a period die first (its phase does not matter: harmonics are
      quoted relative to the drive whatever the start), and know the
@@ -367,10 +375,7 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
       /* Shooting put the simulation on the orbit: measure one period. */
       double y[AJ_DIM];
       aj_sim_state (s, y);
-      m = (period_measure) { w, aj_sim_time (s), ss.period, 1, y[0], y[0], 0 };
-      out->t0 = m.t0;
-      out->y0[0] = y[0], out->y0[1] = y[1];
-      w->theta[0] = y[0];
+      start_period (&m, s, ss.period, y, out);
       if ((status = aj_sim_run (s, m.t0 + ss.period, measure_step, &m)))
         return status;
     }
