@@ -28,7 +28,12 @@ bin_aj_bode_SOURCES = bin/aj-bode.c
 bin_aj_sweep_SOURCES = bin/aj-sweep.c
 bin_aj_sim_SOURCES = bin/aj-sim.c
 bin_aj_relax_SOURCES = bin/aj-relax.c
-bin_aj_map_SOURCES = bin/aj-map.c
+bin_aj_map_SOURCES = bin/aj-map.c bin/map-merge.c bin/map-merge.h
+if HAVE_MPI
+bin_aj_map_SOURCES += bin/map-mpi.c bin/map-mpi.h
+bin_aj_map_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
+bin_aj_map_LDADD = $(LDADD) $(MPI_LIBS)
+endif
 
 dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/aj-sim.1 man/aj-sweep.1 \
 	man/aj-relax.1 man/aj-map.1 \
@@ -57,6 +62,7 @@ examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
+	tests/cli-resume.sh tests/cli-cluster.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
@@ -70,7 +76,7 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 # ----------------------------------------------------------------- examples
 dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/paper/style.gp \
 	examples/paper/fig2.gp examples/paper/fig3.gp examples/paper/fig4.gp
-dist_noinst_SCRIPTS = examples/sweep.sh examples/paper/render.sh examples/paper/claims.sh \
+dist_noinst_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/paper/render.sh examples/paper/claims.sh \
 	bench/run.sh
 EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md
 

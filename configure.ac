@@ -39,6 +39,21 @@ PKG_CHECK_MODULES([FFTW3], [fftw3 >= 3.3], [],
 # Threads for parameter grids (used by aj-map); the build works without them.
 AC_OPENMP
 
+# MPI for aj-map across machines (mpirun -np N aj-map ...): used when found,
+# required with --with-mpi, skipped with --without-mpi.
+AC_ARG_WITH([mpi],
+  [AS_HELP_STRING([--with-mpi], [build aj-map with MPI (default: when found)])],
+  [], [with_mpi=check])
+have_mpi=no
+AS_IF([test "x$with_mpi" != xno],
+  [PKG_CHECK_MODULES([MPI], [ompi-c], [have_mpi=yes],
+     [PKG_CHECK_MODULES([MPI], [mpich], [have_mpi=yes], [have_mpi=no])])])
+AS_IF([test "x$with_mpi" = xyes && test "x$have_mpi" = xno],
+  [AC_MSG_ERROR([--with-mpi: MPI not found: on Debian, apt-get install libopenmpi-dev openmpi-bin])])
+AS_IF([test "x$have_mpi" = xyes], [AC_DEFINE([HAVE_MPI], [1], [aj-map runs under MPI])])
+AM_CONDITIONAL([HAVE_MPI], [test "x$have_mpi" = xyes])
+AC_CHECK_PROGS([MPIRUN], [mpirun mpiexec], [])
+
 # Optional tools used by the tests and examples; their absence skips those tests.
 AC_CHECK_PROGS([GNUPLOT], [gnuplot], [])
 AC_CHECK_PROGS([GROFF], [groff], [])

@@ -6,10 +6,15 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
+#include "map-merge.h"
+#ifdef HAVE_MPI
+#include "map-mpi.h"
+#endif
 
 #define DEG AJ_CLI_DEG
 
-enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS, OPT_START };
+enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS, OPT_START, OPT_SHARD,
+       OPT_MERGE };
 
 static struct aj_cli cli;
 
@@ -19,6 +24,7 @@ usage (int status)
   if (status != AJ_EXIT_OK)
     aj_cli_usage_error (&cli, "bad usage");
   printf ("Usage: %s --x NAME:MIN:MAX:N[:log|lin] --y NAME:MIN:MAX:N[:log|lin] [OPTION]...\n"
+          "  or:  %s --merge [-o FILE] SHARD...\n"
           "Evaluate metrics at every point of a 2-D parameter grid and print them\n"
           "in gnuplot's grid format: columns named after the two axes, then one\n"
           "per metric; x varies fastest and a blank line ends each run of x.\n"
@@ -40,7 +46,18 @@ usage (int status)
           "      --start orbit|rest   start each steady state on the linear orbit\n"
           "                       (orbit) or at rest at theta* (rest)\n"
           "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
-          "unless --mu-j is given or mu_j is an axis).\n\n", cli.prog);
+          "unless --mu-j is given or mu_j is an axis).\n\n"
+          "Splitting a study:\n"
+          "      --shard K/N      compute only rows K, K+N, K+2N, ... of the grid\n"
+          "                       (1 <= K <= N), for a job array or GNU parallel\n"
+          "      --merge SHARD... join the N shard files of one run (any order)\n"
+          "                       into the grid a single run writes, byte for\n"
+          "                       byte; refuses shards of different runs, a\n"
+          "                       missing or an incomplete shard\n"
+          "Under mpirun (when built with MPI), rank 0 hands rows out to the other\n"
+          "ranks as they finish and writes the output a single run writes.\n\n",
+          cli.prog, cli.prog);
+  aj_cli_help_records (stdout);
   aj_cli_help_steady (stdout);
   aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
@@ -108,7 +125,11 @@ typedef struct
 {
   const aj_map_spec *m;
   int failed;
+  int signal;                   /* a signal asked the run to stop */
+  size_t rows, total;           /* rows written, rows this run writes */
 } row_state;
+
+enum { STOPPED_BY_SIGNAL = -1000 };
 
 static int
 write_row (size_t iy, const double x[], double y, const double values[],
@@ -116,6 +137,7 @@ write_row (size_t iy, const double x[], double y, const double values[],
 {
   row_state *rs = data;
   const aj_map_spec *m = rs->m;
+  (void) iy;                    /* the rows arrive in order */
   for (size_t ix = 0; ix < m->x.n; ix++)
     {
       if (status[ix])
@@ -134,11 +156,29 @@ write_row (size_t iy, const double x[], double y, const double values[],
       aj_cli_end_row (&cli);
     }
   aj_cli_blank_line (&cli);
-  fflush (cli.out);
-  aj_cli_progress (&cli, iy + 1, m->y.n);
+  rs->signal = aj_cli_end_record (&cli);
+  aj_cli_progress (&cli, ++rs->rows, rs->total);
+  if (rs->signal)
+    return STOPPED_BY_SIGNAL;
   if (rs->failed && cli.strict)
     return rs->failed;
   return ferror (cli.out) ? GSL_EFAILED : 0;
+}
+
+/* "K/N" with 1 <= K <= N. */
+static void
+parse_shard (const char *arg, long *k, long *n)
+{
+  char *slash = strchr (arg, '/');
+  char buf[64];
+  if (slash == NULL || (size_t) (slash - arg) >= sizeof buf)
+    aj_cli_usage_error (&cli, "--shard: invalid value '%s' (expected K/N, 1 <= K <= N)", arg);
+  memcpy (buf, arg, (size_t) (slash - arg));
+  buf[slash - arg] = '\0';
+  *k = aj_cli_count (&cli, "--shard", buf, 1, 1000000);
+  *n = aj_cli_count (&cli, "--shard", slash + 1, 1, 1000000);
+  if (*k > *n)
+    aj_cli_usage_error (&cli, "--shard: invalid value '%s' (expected K/N, 1 <= K <= N)", arg);
 }
 
 int
@@ -146,37 +186,69 @@ main (int argc, char **argv)
 {
   static const struct option longopts[] = {
     AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    AJ_CLI_RECORD_LONGOPTS,
     { "x", required_argument, NULL, OPT_X },
     { "y", required_argument, NULL, OPT_Y },
     { "metric", required_argument, NULL, OPT_METRIC },
     { "threads", required_argument, NULL, OPT_THREADS },
     { "start", required_argument, NULL, OPT_START },
+    { "shard", required_argument, NULL, OPT_SHARD },
+    { "merge", no_argument, NULL, OPT_MERGE },
     { NULL, 0, NULL, 0 }
   };
   aj_map_spec m;
-  int c, have_x = 0, have_y = 0;
+  int c, have_x = 0, have_y = 0, merge = 0, rank = 0, ranks = 1;
+  long shard_k = 1, shard_n = 0;   /* shard_n 0: no --shard */
+  const char *run_option = NULL;    /* an option that only a computing run takes */
   aj_map_spec_default (&m);
   m.metrics[0] = AJ_METRIC_P2P;
   m.nmetrics = 1;
   aj_cli_init (&cli, "aj-map");
   cli.simulates = 1;
+#ifdef HAVE_MPI
+  if (aj_map_mpi_init (&argc, &argv, &rank, &ranks) < 0)
+    {
+      fprintf (stderr, "%s: MPI_Init failed\n", cli.prog);
+      return AJ_EXIT_FAIL;
+    }
+  /* Every rank parses the same options: one copy of a usage error is enough. */
+  if (rank > 0 && freopen ("/dev/null", "w", stderr) == NULL)
+    return AJ_EXIT_FAIL;
+#endif
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    switch (c)
-      {
-      case OPT_X: parse_axis ("--x", optarg, &m.x); have_x = 1; break;
-      case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
-      case OPT_METRIC: parse_metrics (optarg, &m); break;
-      case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
-      case OPT_START:
+    {
+      if (c != 'o' && c != AJ_OPT_QUIET && c != OPT_MERGE && c != AJ_OPT_HELP
+          && c != AJ_OPT_VERSION && c != '?' && c != ':')
+        run_option = argv[optind - 1];
+      switch (c)
         {
-          static const char *const starts[] = { "orbit", "rest", NULL };
-          m.start_at_rest = aj_cli_choice (&cli, "--start", optarg, starts);
-          break;
+        case OPT_X: parse_axis ("--x", optarg, &m.x); have_x = 1; break;
+        case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
+        case OPT_METRIC: parse_metrics (optarg, &m); break;
+        case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
+        case OPT_START:
+          {
+            static const char *const starts[] = { "orbit", "rest", NULL };
+            m.start_at_rest = aj_cli_choice (&cli, "--start", optarg, starts);
+            break;
+          }
+        case OPT_SHARD: parse_shard (optarg, &shard_k, &shard_n); break;
+        case OPT_MERGE: merge = 1; break;
+        default:
+          if (!aj_cli_common (&cli, c, optarg, argv, usage))
+            usage (AJ_EXIT_USAGE);
         }
-      default:
-        if (!aj_cli_common (&cli, c, optarg, argv, usage))
-          usage (AJ_EXIT_USAGE);
-      }
+    }
+  if (merge)
+    {
+      if (run_option)
+        aj_cli_usage_error (&cli, "--merge takes only -o, --quiet and the shard files "
+                            "(not %s)", run_option);
+      if (ranks > 1)
+        aj_cli_usage_error (&cli, "--merge runs alone, not under mpirun");
+      aj_cli_ready (&cli, optind, argv);
+      return aj_map_merge (&cli, argc - optind, argv + optind);
+    }
   if (!have_x || !have_y)
     aj_cli_usage_error (&cli, "both --x and --y are required");
   if (overlap (m.x.param, m.y.param))
@@ -191,6 +263,12 @@ main (int argc, char **argv)
       if (strcmp (name, "eta_eff") == 0 && cli.eta_option)
         aj_cli_usage_error (&cli, "the axis eta_eff conflicts with %s", cli.eta_option);
     }
+  if (shard_n && cli.csv)
+    aj_cli_usage_error (&cli, "--shard needs the '#' header that --merge checks; "
+                        "it cannot be used with --csv");
+  cli.records = 1;
+  if (rank > 0)                 /* rank 0 writes; the others only compute */
+    cli.out_path = NULL, cli.resume = 0, cli.quiet = 1;
   aj_cli_ready (&cli, argc, argv);
   m.eta_eff = cli.eta_eff;
   m.relax = cli.relax;
@@ -201,6 +279,8 @@ main (int argc, char **argv)
   m.steady.method = cli.method;
   m.relax_passive = !cli.mu_j_given && strcmp (aj_axis_names[m.x.param], "mu_j") != 0
                     && strcmp (aj_axis_names[m.y.param], "mu_j") != 0;
+  m.row_first = (size_t) shard_k - 1;
+  m.row_step = shard_n ? (size_t) shard_n : 1;
 
   aj_cli_header (&cli);
   const aj_axis *axes[2] = { &m.x, &m.y };
@@ -211,6 +291,8 @@ main (int argc, char **argv)
     aj_cli_comment (&cli, "relax", "theta_dev_deg %.17g, criterion %s, max_time %g, mu_j %s",
                     m.relax.theta_dev * DEG, aj_relax_criterion_names[m.relax.criterion],
                     m.relax.max_time, m.relax_passive ? "0" : "as given");
+  if (shard_n)
+    aj_cli_comment (&cli, "shard", "%ld/%ld", shard_k, shard_n);
   char names[512];
   snprintf (names, sizeof names, "%s %s", aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
   for (size_t k = 0; k < m.nmetrics; k++)
@@ -218,8 +300,30 @@ main (int argc, char **argv)
               aj_metric_columns[m.metrics[k]]);
   aj_cli_columns (&cli, names);
 
-  row_state rs = { &m, 0 };
-  int status = aj_map_run (&m, &cli.p, write_row, &rs);
+  int status;
+#ifdef HAVE_MPI
+  if (rank > 0)
+    {
+      status = aj_map_mpi_work (&m, &cli.p);
+      aj_map_mpi_finalize ();
+      return status ? AJ_EXIT_FAIL : AJ_EXIT_OK;
+    }
+#endif
+  /* A row is nx lines of up to 2 + nmetrics fields of %.12g (at most 19
+     characters and a separator) and the blank line after them. */
+  aj_cli_begin_records (&cli, cli.csv ? m.x.n : m.x.n + 1,
+                        m.x.n * (20 * (2 + m.nmetrics) + 1) + 1, 0);
+  m.row_first += cli.records_done * m.row_step;   /* --resume: the rows left */
+  row_state rs = { &m, 0, 0, 0, aj_map_rows (&m) };
+#ifdef HAVE_MPI
+  status = ranks > 1 ? aj_map_mpi_manage (&m, &cli.p, write_row, &rs)
+                     : aj_map_run (&m, &cli.p, write_row, &rs);
+  aj_map_mpi_finalize ();
+#else
+  status = aj_map_run (&m, &cli.p, write_row, &rs);
+#endif
+  if (rs.signal)
+    aj_cli_interrupted (&cli, rs.signal);
   if (status)
     aj_cli_die (&cli, status, rs.failed ? "a point failed (--strict)" : "mapping");
   return aj_cli_finish (&cli);

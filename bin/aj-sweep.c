@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
@@ -39,6 +40,7 @@ usage (int status)
           "      --fmax F         highest frequency (100)\n"
           "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
           cli.prog);
+  aj_cli_help_records (stdout);
   aj_cli_help_steady (stdout);
   aj_cli_help_sim (stdout);
   aj_cli_help_common (stdout);
@@ -47,11 +49,37 @@ usage (int status)
 
 #define NCOLS 20
 
+/* The phases of the last measured row of a resumed run, so that the
+   phase columns continue on the same branch as an uninterrupted run. */
+static void
+resumed_phases (const char *text, double *phase, double *lin_phase)
+{
+  const char *line = text;
+  while (line && *line)
+    {
+      double v[NCOLS];
+      int n = 0;
+      const char *c = line;
+      char *end;
+      while (n < NCOLS && *c && *c != '\n')
+        {
+          v[n++] = strtod (c, &end);
+          if (end == c)
+            break;
+          c = end;
+        }
+      if (n == NCOLS && !isnan (v[6]))
+        *phase = v[6] / DEG, *lin_phase = v[10] / DEG;
+      line = strchr (line, '\n');
+      line = line ? line + 1 : NULL;
+    }
+}
+
 int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS, AJ_CLI_RECORD_LONGOPTS,
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },
@@ -62,6 +90,7 @@ main (int argc, char **argv)
   int c;
   aj_cli_init (&cli, "aj-sweep");
   cli.simulates = 1;
+  cli.records = 1;
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     switch (c)
       {
@@ -96,9 +125,12 @@ main (int argc, char **argv)
   aj_cli_columns (&cli, "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
                         "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg "
                         "lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet");
+  aj_cli_begin_records (&cli, 1, NCOLS * 20 + 1, 1);
   double phase_prev = NAN, lin_phase_prev = NAN;
+  if (cli.records_done)
+    resumed_phases (cli.resumed, &phase_prev, &lin_phase_prev);
   int failed = 0;
-  for (long i = 0; i < points; i++)
+  for (long i = (long) cli.records_done; i < points; i++)
     {
       double f = points == 1 ? fmin : fmin * pow (fmax / fmin, (double) i / (double) (points - 1));
       double row[NCOLS];
@@ -155,7 +187,9 @@ main (int argc, char **argv)
       for (int k = 0; k < NCOLS; k++)
         aj_cli_field (&cli, row[k]);
       aj_cli_end_row (&cli);
-      fflush (cli.out);
+      int sig = aj_cli_end_record (&cli);
+      if (sig)
+        aj_cli_interrupted (&cli, sig);
       if (failed && cli.strict)
         aj_cli_die (&cli, status, "a point failed (--strict)");
     }

@@ -5,7 +5,9 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <signal.h>
 #include <string.h>
+#include <fcntl.h>
 #include <unistd.h>
 #include <sys/stat.h>
 #include <gsl/gsl_errno.h>
@@ -72,6 +74,12 @@ aj_cli_die (struct aj_cli *cli, int status, const char *what)
   fprintf (stderr, "%s: %s: %s\n", cli->prog, what, aj_strerror (status));
   if (cli->tmp_path)
     remove (cli->tmp_path);
+  if (cli->keep_part)
+    {
+      if (cli->out)
+        fflush (cli->out);
+      fprintf (stderr, "%s: the finished rows stay in %s\n", cli->prog, cli->part_path);
+    }
   exit (AJ_EXIT_FAIL);
 }
 
@@ -192,6 +200,9 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
     case AJ_OPT_STRICT:
       cli->strict = 1;
       return 1;
+    case AJ_OPT_RESUME:
+      cli->resume = 1;
+      return 1;
     case AJ_OPT_ETA_EFF:
       {
         double v;
@@ -303,7 +314,29 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
                             cli->p.stop_db, cli->p.pass_db);
       aj_cli_usage_error (cli, "parameter %s is out of range", bad);
     }
-  if (cli->out_path)
+  if (cli->records)
+    {
+      if (cli->resume && !cli->out_path)
+        aj_cli_usage_error (cli, "--resume needs -o FILE (it continues FILE.part)");
+      if (cli->resume && cli->csv)
+        aj_cli_usage_error (cli, "--resume needs the '#' header to check the run; "
+                            "it cannot be used with --csv");
+    }
+  if (cli->records)
+    {
+      /* The header is gathered first, to be checked against a run being
+         resumed; with -o the rows go to FILE.part (aj_cli_begin_records). */
+      if ((cli->out = open_memstream (&cli->head, &cli->head_len)) == NULL)
+        aj_cli_die (cli, GSL_ENOMEM, "allocating");
+      if (cli->out_path)
+        {
+          size_t len = strlen (cli->out_path) + 6;
+          if ((cli->part_path = malloc (len)) == NULL)
+            aj_cli_die (cli, GSL_ENOMEM, "allocating");
+          snprintf (cli->part_path, len, "%s.part", cli->out_path);
+        }
+    }
+  else if (cli->out_path)
     {
       /* Write beside the target and rename at the end, so a failed run never
          leaves a half-written file under that name. */
@@ -325,6 +358,176 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
           exit (AJ_EXIT_FAIL);
         }
     }
+}
+
+static volatile sig_atomic_t stop_signal;
+
+static void
+on_signal (int sig)
+{
+  stop_signal = sig;
+}
+
+/* Read PATH whole; NULL with errno on failure. */
+static char *
+read_file (const char *path, size_t *len)
+{
+  FILE *f = fopen (path, "rb");
+  char *text = NULL;
+  size_t size = 0;
+  FILE *mem;
+  if (f == NULL)
+    return NULL;
+  if ((mem = open_memstream (&text, &size)) == NULL)
+    {
+      fclose (f);
+      return NULL;
+    }
+  char buf[65536];
+  size_t n;
+  while ((n = fread (buf, 1, sizeof buf, f)) > 0)
+    fwrite (buf, 1, n, mem);
+  int bad = ferror (f);
+  fclose (f);
+  if (fclose (mem) != 0 || bad)
+    {
+      free (text);
+      errno = bad ? EIO : errno;
+      return NULL;
+    }
+  *len = size;
+  return text;
+}
+
+/* The line where A and B first differ, in each. */
+static void
+first_difference (const char *a, size_t alen, const char *b, size_t blen,
+                  char *la, char *lb, size_t size)
+{
+  size_t i = 0, start = 0;
+  while (i < alen && i < blen && a[i] == b[i])
+    if (a[i++] == '\n')
+      start = i;
+  const char *text[2] = { a, b };
+  size_t len[2] = { alen, blen };
+  char *line[2] = { la, lb };
+  for (int k = 0; k < 2; k++)
+    {
+      size_t end = start;
+      while (end < len[k] && text[k][end] != '\n')
+        end++;
+      snprintf (line[k], size, "%.*s", (int) (end - start), text[k] + start);
+    }
+}
+
+void
+aj_cli_begin_records (struct aj_cli *cli, size_t lines, size_t record_bytes, int want_text)
+{
+  cli->records_done = 0;
+  if (fclose (cli->out) != 0)
+    aj_cli_die (cli, GSL_ENOMEM, "gathering the header");
+  cli->out = stdout;
+  if (cli->part_path)
+    {
+      size_t len = 0;
+      char *old = cli->resume ? read_file (cli->part_path, &len) : NULL;
+      if (old == NULL && cli->resume && errno != ENOENT)
+        {
+          fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
+          exit (AJ_EXIT_FAIL);
+        }
+      int fd;
+      if (old)
+        {
+          if (len < cli->head_len || memcmp (old, cli->head, cli->head_len) != 0)
+            {
+              char mine[256], theirs[256];
+              first_difference (cli->head, cli->head_len, old, len, mine, theirs, sizeof mine);
+              free (old);
+              aj_cli_usage_error (cli, "--resume: %s was written by a different run "
+                                  "(it has '%s' where this run has '%s'); refusing to mix them",
+                                  cli->part_path, theirs, mine);
+            }
+          /* Keep the complete records; drop a partial one left by a kill. */
+          size_t keep = cli->head_len, nl = 0;
+          for (size_t i = cli->head_len; i < len; i++)
+            if (old[i] == '\n' && ++nl % lines == 0)
+              keep = i + 1, cli->records_done++;
+          if (want_text)
+            {
+              cli->resumed = strndup (old + cli->head_len, keep - cli->head_len);
+              if (cli->resumed == NULL)
+                aj_cli_die (cli, GSL_ENOMEM, "allocating");
+            }
+          free (old);
+          if (truncate (cli->part_path, (off_t) keep) != 0
+              || (fd = open (cli->part_path, O_WRONLY | O_APPEND)) < 0)
+            {
+              fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
+              exit (AJ_EXIT_FAIL);
+            }
+          if (!cli->quiet)
+            fprintf (stderr, "%s: resuming %s after %zu complete rows\n", cli->prog,
+                     cli->part_path, cli->records_done);
+        }
+      else
+        {
+          /* An existing FILE.part holds an interrupted run's rows: never
+             overwrite them unasked. */
+          fd = open (cli->part_path, O_WRONLY | O_CREAT | O_EXCL, 0666);
+          if (fd < 0 && errno == EEXIST)
+            aj_cli_usage_error (cli, "%s exists (an interrupted run?): continue it "
+                                "with --resume, or remove it", cli->part_path);
+          if (fd < 0)
+            {
+              fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
+              exit (AJ_EXIT_FAIL);
+            }
+        }
+      cli->keep_part = 1;
+      if ((cli->out = fdopen (fd, "a")) == NULL)
+        aj_cli_die (cli, GSL_ENOMEM, "opening the output");
+    }
+  /* One record per write(2): a record is never split in the file. */
+  cli->rowbuf = malloc (record_bytes + 4096);
+  if (cli->rowbuf == NULL)
+    aj_cli_die (cli, GSL_ENOMEM, "allocating");
+  setvbuf (cli->out, cli->rowbuf, _IOFBF, record_bytes + 4096);
+  if (cli->records_done == 0)
+    {
+      fwrite (cli->head, 1, cli->head_len, cli->out);
+      fflush (cli->out);
+    }
+  struct sigaction sa;
+  memset (&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sa.sa_flags = SA_RESETHAND;   /* a second signal kills at once */
+  sigemptyset (&sa.sa_mask);
+  sigaction (SIGINT, &sa, NULL);
+  sigaction (SIGTERM, &sa, NULL);
+  sigaction (SIGHUP, &sa, NULL);
+}
+
+int
+aj_cli_end_record (struct aj_cli *cli)
+{
+  fflush (cli->out);
+  return stop_signal;
+}
+
+void
+aj_cli_interrupted (struct aj_cli *cli, int sig)
+{
+  int bad = cli->out == stdout ? fflush (stdout) != 0 : fclose (cli->out) != 0;
+  if (cli->part_path)
+    fprintf (stderr, "%s: interrupted; the finished rows are in %s%s: run the same "
+             "command with --resume to continue\n", cli->prog, cli->part_path,
+             bad ? " (but writing it failed)" : "");
+  else
+    fprintf (stderr, "%s: interrupted\n", cli->prog);
+  signal (sig, SIG_DFL);
+  raise (sig);
+  exit (128 + sig);
 }
 
 void
@@ -367,6 +570,20 @@ aj_cli_help_steady (FILE *out)
 "                       Newton on the period map with the monodromy matrix;\n"
 "                       auto integrates two periods and shoots when their\n"
 "                       contraction is slow (auto)\n",
+         out);
+}
+
+void
+aj_cli_help_records (FILE *out)
+{
+  fputs (
+"No lost rows (with -o FILE): rows go to FILE.part, each written whole and\n"
+"flushed as it finishes; FILE.part becomes FILE when the run is complete.\n"
+"SIGINT, SIGTERM or SIGHUP stop the run after the rows being written, and an\n"
+"existing FILE.part is never overwritten:\n"
+"      --resume         continue FILE.part from its first missing row, after\n"
+"                       checking that its header is this run's; without\n"
+"                       FILE.part, start from the beginning\n\n",
          out);
 }
 
@@ -524,6 +741,23 @@ aj_cli_finish (struct aj_cli *cli)
 {
   int bad = ferror (cli->out);
   bad |= cli->out == stdout ? fflush (stdout) != 0 : fclose (cli->out) != 0;
+  if (cli->out != stdout)
+    free (cli->rowbuf);         /* stdout keeps its buffer until exit */
+  cli->rowbuf = NULL;
+  if (cli->part_path)
+    {
+      /* Complete: FILE.part becomes FILE in one step. */
+      if (bad || rename (cli->part_path, cli->out_path) != 0)
+        {
+          bad = 1;
+          fprintf (stderr, "%s: the finished rows stay in %s\n", cli->prog, cli->part_path);
+        }
+      free (cli->part_path);
+      cli->part_path = NULL;
+    }
+  free (cli->head);
+  free (cli->resumed);
+  cli->head = cli->resumed = NULL;
   if (cli->tmp_path)
     {
       if (bad || rename (cli->tmp_path, cli->out_path) != 0)

@@ -17,7 +17,7 @@ enum
   AJ_OPT_ETA_EFF, AJ_OPT_GEOMETRY, AJ_OPT_GATING, AJ_OPT_GRAVITY, AJ_OPT_DRIVE,
   AJ_OPT_STEPPER, AJ_OPT_RTOL, AJ_OPT_ATOL, AJ_OPT_MAX_PERIODS,
   AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS, AJ_OPT_THETA_DEV, AJ_OPT_CRITERION,
-  AJ_OPT_MAX_TIME, AJ_OPT_METHOD, AJ_OPT_ACCURACY,
+  AJ_OPT_MAX_TIME, AJ_OPT_METHOD, AJ_OPT_ACCURACY, AJ_OPT_RESUME, AJ_OPT_TAU,
   AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
   AJ_CLI_TOOL = 512
 };
@@ -72,6 +72,11 @@ enum
 #define AJ_CLI_STEADY_LONGOPTS \
   { "method", required_argument, NULL, AJ_OPT_METHOD }
 
+/* Tools that write independent records (rows) one at a time, flushed as
+   they finish, take these: aj-sweep, aj-map. */
+#define AJ_CLI_RECORD_LONGOPTS \
+  { "resume", no_argument, NULL, AJ_OPT_RESUME }
+
 /* Tools that relax the joint (aj-relax, aj-map) take these. */
 #define AJ_CLI_RELAX_LONGOPTS \
   { "theta-dev", required_argument, NULL, AJ_OPT_THETA_DEV }, \
@@ -105,6 +110,18 @@ struct aj_cli
   double accuracy;           /* --accuracy, rad: sets rtol and atol unless given */
   int rtol_given, atol_given;
   aj_relax_options relax;    /* --theta-dev, --criterion, --max-time */
+  /* Record output (aj_cli_begin_records): with -o FILE the rows go to
+     FILE.part, flushed one whole record at a time, renamed to FILE when the
+     run is complete; --resume continues FILE.part. */
+  int records;               /* the tool writes records */
+  int resume;                /* --resume */
+  int keep_part;             /* FILE.part holds finished rows: never remove it */
+  char *part_path;           /* FILE.part */
+  char *head;                /* the header, gathered before it is written */
+  size_t head_len;
+  size_t records_done;       /* complete records already in FILE.part */
+  char *resumed;             /* their text, when the tool asked for it */
+  char *rowbuf;              /* the output buffer: one record fits */
 };
 
 /* Defaults, GSL's aborting error handler off. */
@@ -127,6 +144,7 @@ void aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
 void aj_cli_help_sim (FILE *out);
 void aj_cli_help_steady (FILE *out);
 void aj_cli_help_relax (FILE *out);
+void aj_cli_help_records (FILE *out);
 /* Progress on stderr when it is a terminal and --quiet is not given:
    "PROG: DONE/TOTAL", erased when DONE == TOTAL. */
 void aj_cli_progress (struct aj_cli *cli, size_t done, size_t total);
@@ -162,6 +180,23 @@ void aj_cli_end_row (struct aj_cli *cli);
 void aj_cli_blank_line (struct aj_cli *cli);
 void aj_cli_kv (struct aj_cli *cli, const char *key, double v);
 void aj_cli_kv_text (struct aj_cli *cli, const char *key, const char *text);
+
+/* Record output, for tools that set cli->records before aj_cli_ready.
+   Between aj_cli_ready and this call the tool writes its header (it is
+   gathered in memory); this writes it, or with --resume checks it against
+   FILE.part (a mismatch is a usage error) and keeps the complete records
+   found there, LINES newlines each: cli->records_done of them, their text in
+   cli->resumed if WANT_TEXT.  RECORD_BYTES bounds one record, so that each
+   is written whole.  SIGINT, SIGTERM and SIGHUP then stop the run at the
+   next record boundary (aj_cli_end_record). */
+void aj_cli_begin_records (struct aj_cli *cli, size_t lines, size_t record_bytes,
+                           int want_text);
+/* After each record: write it out; the signal number if one asked to stop,
+   else 0. */
+int aj_cli_end_record (struct aj_cli *cli);
+/* Stop after a signal: close the output, say where the finished rows are,
+   and die of the signal. */
+void aj_cli_interrupted (struct aj_cli *cli, int sig) __attribute__ ((noreturn));
 
 /* Close the output (renaming -o's temporary into place) and return the exit
    status: 0, or 1 after a write error. */

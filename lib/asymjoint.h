@@ -565,6 +565,9 @@ typedef struct
   aj_steady_options steady;      /* freq, phase and reference are taken
                                     from each point's parameters */
   int threads;                   /* 0: as many as OpenMP offers */
+  size_t row_first, row_step;    /* the rows (y indices) to compute: row_first,
+                                    row_first + row_step, ... (0 and 1: all) */
+  size_t row_count;              /* at most this many of them (0: no limit) */
 } aj_map_spec;
 
 /* Defaults for every field but the axes and metrics. */
@@ -574,6 +577,9 @@ void aj_map_spec_default (aj_map_spec *m);
    eta_eff re-applied when set (or when an axis is eta_eff). */
 int aj_map_params (const aj_map_spec *m, const aj_params *base, size_t ix,
                    size_t iy, aj_params *p);
+
+/* How many rows the spec selects. */
+size_t aj_map_rows (const aj_map_spec *m);
 
 /* Called once per row of the grid (fixed y, x varying), in grid order, from
    one thread: X[ix], Y, VALUES[ix * nmetrics + k] and STATUS[ix] (AJ_OK, or
@@ -585,7 +591,9 @@ typedef int (*aj_map_row_fn) (size_t iy, const double x[], double y,
 /* Evaluate every point, in parallel with OpenMP threads taking points one
    at a time (their costs differ by orders of magnitude), each thread with
    its own workspaces; rows are handed to FN in order as soon as they are
-   complete, and at most a few rows are held in memory. */
+   complete, and at most a few rows are held in memory.  Only the rows the
+   spec selects are computed (shards, resumed runs, MPI workers); FN gets
+   their grid index IY. */
 int aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void *data);
 
 #ifdef __cplusplus

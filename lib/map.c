@@ -143,6 +143,7 @@ aj_map_spec_default (aj_map_spec *m)
   aj_sim_options_default (&m->sim);
   aj_steady_options_default (&m->steady, &p);
   m->threads = 0;
+  m->row_step = 1;
 }
 
 int
@@ -299,7 +300,8 @@ typedef struct
   const aj_params *base;
   aj_map_row_fn fn;
   void *data;
-  size_t nx, ny, window;       /* window: rows held */
+  size_t nx, ny, window;       /* ny: rows to compute; window: rows held */
+  size_t first, step;          /* local row r is grid row first + r * step */
   double *values, *xs;         /* window * nx * nmetrics; nx */
   int *status, *done;          /* window * nx */
   size_t emitted;              /* rows handed out */
@@ -329,7 +331,8 @@ emit_rows (grid *g)
           if (!d)
             return;
         }
-      int rc = g->fn (row, g->xs, aj_axis_value (&g->m->y, row),
+      size_t iy = g->first + row * g->step;
+      int rc = g->fn (iy, g->xs, aj_axis_value (&g->m->y, iy),
                       g->values + slot * g->nx * g->m->nmetrics, g->status + slot * g->nx,
                       g->data);
       for (size_t ix = 0; ix < g->nx; ix++)
@@ -344,15 +347,29 @@ emit_rows (grid *g)
     }
 }
 
+size_t
+aj_map_rows (const aj_map_spec *m)
+{
+  if (m->row_step == 0 || m->row_first >= m->y.n)
+    return 0;
+  size_t n = (m->y.n - m->row_first - 1) / m->row_step + 1;
+  return m->row_count && m->row_count < n ? m->row_count : n;
+}
+
 int
 aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void *data)
 {
   int status = aj_params_check (base, NULL);
   if (status)
     return status;
-  if (m->nmetrics == 0 || m->nmetrics > AJ_NMETRICS || m->x.n == 0 || m->y.n == 0)
+  if (m->nmetrics == 0 || m->nmetrics > AJ_NMETRICS || m->x.n == 0 || m->y.n == 0
+      || m->row_step == 0)
     AJ_FAIL (GSL_EINVAL);
-  grid g = { .m = m, .base = base, .fn = fn, .data = data, .nx = m->x.n, .ny = m->y.n };
+  size_t nrows = aj_map_rows (m);
+  if (nrows == 0)
+    return AJ_OK;
+  grid g = { .m = m, .base = base, .fn = fn, .data = data, .nx = m->x.n, .ny = nrows,
+             .first = m->row_first, .step = m->row_step };
   g.window = WINDOW_ROWS + 1;
   if (g.window > g.ny)
     g.window = g.ny;
@@ -418,7 +435,7 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
         if (stop)
           break;
         aj_params p;
-        int st = aj_map_params (m, base, i % g.nx, row, &p);
+        int st = aj_map_params (m, base, i % g.nx, g.first + row * g.step, &p);
         double *out = g.values + slot * m->nmetrics;
         if (!st)
           st = eval_point (&w, m, &p, out);

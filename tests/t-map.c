@@ -30,12 +30,29 @@ row_fn (size_t iy, const double x[], double y, const double v[], const int st[],
   return 0;
 }
 
+/* Rows of a selection: their grid indices and values, kept at those indices. */
+typedef struct
+{
+  size_t n, iy[8];
+  double values[64];
+} picked;
+
+static int
+pick_fn (size_t iy, const double x[], double y, const double v[], const int st[], void *data)
+{
+  picked *c = data;
+  (void) x, (void) y, (void) st;
+  c->iy[c->n++] = iy;
+  memcpy (c->values + iy * 6, v, 6 * sizeof *v);
+  return 0;
+}
+
 int
 main (void)
 {
   aj_axis a;
   const char *why;
-  plan (24);
+  plan (28);
 
   ok (aj_axis_parse ("eta_p:1e-2:1e3:100", &a, &why) == AJ_OK && a.n == 100 && a.log
       && strcmp (aj_axis_names[a.param], "eta_p") == 0, "eta_p:1e-2:1e3:100 (log by default)");
@@ -91,6 +108,26 @@ main (void)
   ok (aj_map_run (&m, &base, row_fn, &c2) == AJ_OK && c2.rows == 3 && c2.order_ok == 3,
       "3 rows, in order, two threads");
   ok (memcmp (c1.values, c2.values, 18 * sizeof (double)) == 0, "the same numbers to the bit");
+
+  /* Row selections (shards, resumed runs, MPI workers): the rows asked for,
+     in order, with the full map's numbers. */
+  picked sel = { 0 }, one = { 0 };
+  m.row_first = 0, m.row_step = 2, m.row_count = 0;
+  ok (aj_map_rows (&m) == 2 && aj_map_run (&m, &base, pick_fn, &sel) == AJ_OK
+      && sel.n == 2 && sel.iy[0] == 0 && sel.iy[1] == 2
+      && memcmp (sel.values, c1.values, 6 * sizeof (double)) == 0
+      && memcmp (sel.values + 12, c1.values + 12, 6 * sizeof (double)) == 0,
+      "rows 0 and 2 (first 0, step 2): the full map's numbers to the bit");
+  m.row_first = 1, m.row_step = 1, m.row_count = 1;
+  ok (aj_map_rows (&m) == 1 && aj_map_run (&m, &base, pick_fn, &one) == AJ_OK && one.n == 1
+      && one.iy[0] == 1 && memcmp (one.values + 6, c1.values + 6, 6 * sizeof (double)) == 0,
+      "row 1 alone (count 1)");
+  m.row_first = 3;
+  ok (aj_map_rows (&m) == 0 && aj_map_run (&m, &base, pick_fn, &one) == AJ_OK && one.n == 1,
+      "a selection past the last row computes nothing");
+  m.row_step = 0;
+  ok (aj_map_run (&m, &base, pick_fn, &one) == GSL_EINVAL, "row_step 0: EINVAL");
+  m.row_first = 0, m.row_step = 1, m.row_count = 0;
 
   /* Each point equals a direct evaluation. */
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
