@@ -9,7 +9,7 @@ lib_LTLIBRARIES = lib/libasymjoint.la
 include_HEADERS = lib/asymjoint.h
 lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
-	lib/status.c lib/params.c lib/drive.c lib/model.c lib/equilibrium.c \
+	lib/status.c lib/params.c lib/dimensional.c lib/drive.c lib/model.c lib/equilibrium.c \
 	lib/linear.c lib/spectrum.c lib/response.c \
 	lib/sim.h lib/simulate.c lib/steady.c lib/relax.c lib/map.c
 lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
@@ -21,13 +21,15 @@ pkgconfig_DATA = asymjoint.pc
 # ------------------------------------------------------------------ tools
 noinst_LIBRARIES = bin/libcli.a
 bin_libcli_a_SOURCES = bin/cli.c bin/cli.h
-bin_PROGRAMS = bin/aj-linear bin/aj-bode bin/aj-sweep bin/aj-sim bin/aj-relax bin/aj-map
+bin_PROGRAMS = bin/aj-linear bin/aj-bode bin/aj-sweep bin/aj-sim bin/aj-relax bin/aj-map \
+	bin/aj-dimless
 LDADD = bin/libcli.a lib/libasymjoint.la $(GSL_LIBS) -lm
 bin_aj_linear_SOURCES = bin/aj-linear.c
 bin_aj_bode_SOURCES = bin/aj-bode.c
 bin_aj_sweep_SOURCES = bin/aj-sweep.c
 bin_aj_sim_SOURCES = bin/aj-sim.c
 bin_aj_relax_SOURCES = bin/aj-relax.c
+bin_aj_dimless_SOURCES = bin/aj-dimless.c
 bin_aj_map_SOURCES = bin/aj-map.c bin/map-merge.c bin/map-merge.h
 if HAVE_MPI
 bin_aj_map_SOURCES += bin/map-mpi.c bin/map-mpi.h
@@ -36,7 +38,7 @@ bin_aj_map_LDADD = $(LDADD) $(MPI_LIBS)
 endif
 
 dist_man_MANS = man/aj-linear.1 man/aj-bode.1 man/aj-sim.1 man/aj-sweep.1 \
-	man/aj-relax.1 man/aj-map.1 \
+	man/aj-relax.1 man/aj-map.1 man/aj-dimless.1 \
 	man/libasymjoint.3 man/asymjoint.7
 
 # ------------------------------------------------------------------ tests
@@ -45,7 +47,7 @@ tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
-	tests/t-relax tests/t-map tests/t-shooting
+	tests/t-relax tests/t-map tests/t-shooting tests/t-dimless
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -58,11 +60,12 @@ tests_t_steady_LDADD = $(TEST_LDADD)
 tests_t_relax_LDADD = $(TEST_LDADD)
 tests_t_map_LDADD = $(TEST_LDADD)
 tests_t_shooting_LDADD = $(TEST_LDADD)
+tests_t_dimless_LDADD = $(TEST_LDADD)
 examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
-	tests/cli-resume.sh tests/cli-cluster.sh \
+	tests/cli-resume.sh tests/cli-cluster.sh tests/cli-dimless.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
@@ -74,9 +77,9 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 	export top_srcdir top_builddir GNUPLOT GROFF;
 
 # ----------------------------------------------------------------- examples
-dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/paper/style.gp \
+dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/paper/style.gp \
 	examples/paper/fig2.gp examples/paper/fig3.gp examples/paper/fig4.gp
-dist_noinst_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/paper/render.sh examples/paper/claims.sh \
+dist_noinst_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh examples/paper/render.sh examples/paper/claims.sh \
 	bench/run.sh
 EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md
 

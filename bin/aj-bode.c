@@ -140,7 +140,8 @@ main (int argc, char **argv)
   aj_cli_comment (&cli, "input", "%s", input_names[input]);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", lin->theta_star * DEG);
   aj_cli_comment (&cli, "p_rigid_deg", "%.17g", aj_response_rigid_p2p (r) * DEG);
-  aj_cli_columns (&cli, "freq mag mag_db phase_deg rho_db regime lin_p2p_deg");
+  aj_cli_columns (&cli, isnan (cli.tau) ? "freq mag mag_db phase_deg rho_db regime lin_p2p_deg"
+                       : "freq_hz mag mag_db phase_deg rho_db regime lin_p2p_deg");
   double previous = 0;
   for (size_t i = 0; i < n; i++)
     {
@@ -159,7 +160,7 @@ main (int argc, char **argv)
       if (i > 0)
         phase = aj_unwrap (phase, previous);
       previous = phase;
-      aj_cli_field (&cli, freq[i]);
+      aj_cli_field (&cli, aj_cli_hz (&cli, freq[i]));
       aj_cli_field (&cli, mag);
       aj_cli_field (&cli, 20 * log10 (mag));
       aj_cli_field (&cli, phase * DEG);

@@ -75,6 +75,13 @@ main (int argc, char **argv)
   aj_cli_kv (&cli, "rho_db", s.at.rho_db);
   aj_cli_kv (&cli, "regime", s.at.regime);
   aj_cli_kv_text (&cli, "regime_name", regime_names[s.at.regime]);
+  if (!isnan (cli.tau))         /* the same, in SI units */
+    {
+      aj_cli_kv (&cli, "freq_hz", aj_cli_hz (&cli, cli.p.freq));
+      aj_cli_kv (&cli, "wn_rad_s", aj_cli_hz (&cli, s.lin.wn));
+      aj_cli_kv (&cli, "bandwidth_hz", aj_cli_hz (&cli, s.bandwidth));
+      aj_cli_kv (&cli, "resonance_hz", aj_cli_hz (&cli, s.resonance_freq));
+    }
   aj_response_free (r);
   return aj_cli_finish (&cli);
 }

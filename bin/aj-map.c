@@ -132,6 +132,12 @@ typedef struct
 enum { STOPPED_BY_SIGNAL = -1000 };
 
 static int
+is_freq (const char *axis)
+{
+  return strcmp (axis, "freq") == 0;
+}
+
+static int
 write_row (size_t iy, const double x[], double y, const double values[],
            const int status[], void *data)
 {
@@ -146,12 +152,13 @@ write_row (size_t iy, const double x[], double y, const double values[],
                    x[ix], aj_axis_names[m->y.param], y, aj_strerror (status[ix]));
           rs->failed = status[ix];
         }
-      aj_cli_field (&cli, x[ix]);
-      aj_cli_field (&cli, y);
+      aj_cli_field (&cli, is_freq (aj_axis_names[m->x.param]) ? aj_cli_hz (&cli, x[ix]) : x[ix]);
+      aj_cli_field (&cli, is_freq (aj_axis_names[m->y.param]) ? aj_cli_hz (&cli, y) : y);
       for (size_t k = 0; k < m->nmetrics; k++)
         {
           double v = values[ix * m->nmetrics + k];
-          aj_cli_field (&cli, aj_metric_is_angle (m->metrics[k]) ? v * DEG : v);
+          aj_cli_field (&cli, aj_metric_is_angle (m->metrics[k]) ? v * DEG
+                        : m->metrics[k] == AJ_METRIC_RELAX ? aj_cli_seconds (&cli, v) : v);
         }
       aj_cli_end_row (&cli);
     }
@@ -294,10 +301,17 @@ main (int argc, char **argv)
   if (shard_n)
     aj_cli_comment (&cli, "shard", "%ld/%ld", shard_k, shard_n);
   char names[512];
-  snprintf (names, sizeof names, "%s %s", aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
+  names[0] = '\0';
+  for (int a = 0; a < 2; a++)
+    {
+      const char *name = aj_axis_names[axes[a]->param];
+      snprintf (names + strlen (names), sizeof names - strlen (names), "%s%s", a ? " " : "",
+                is_freq (name) ? aj_cli_unit (&cli, name, "_hz") : name);
+    }
   for (size_t k = 0; k < m.nmetrics; k++)
     snprintf (names + strlen (names), sizeof names - strlen (names), " %s",
-              aj_metric_columns[m.metrics[k]]);
+              m.metrics[k] == AJ_METRIC_RELAX ? aj_cli_unit (&cli, "relax", "_s")
+              : aj_metric_columns[m.metrics[k]]);
   aj_cli_columns (&cli, names);
 
   int status;

@@ -75,5 +75,10 @@ main (int argc, char **argv)
   aj_cli_kv (&cli, "theta_star_deg", res.theta_star * DEG);
   aj_cli_kv (&cli, "k", res.k);
   aj_cli_kv (&cli, "c", res.c);
+  if (!isnan (cli.tau))
+    {
+      aj_cli_kv (&cli, "tau_relax_s", aj_cli_seconds (&cli, res.tau_relax));
+      aj_cli_kv (&cli, "tau_lin_s", aj_cli_seconds (&cli, res.tau_lin));
+    }
   return aj_cli_finish (&cli);
 }

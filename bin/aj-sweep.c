@@ -122,7 +122,10 @@ main (int argc, char **argv)
 
   aj_cli_header (&cli);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
-  aj_cli_columns (&cli, "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
+  aj_cli_columns (&cli, isnan (cli.tau) ? "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg "
+                        "phase1_deg thd lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err "
+                        "dc_deg lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet"
+                        : "freq_hz p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
                         "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg "
                         "lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet");
   aj_cli_begin_records (&cli, 1, NCOLS * 20 + 1, 1);
@@ -160,7 +163,7 @@ main (int argc, char **argv)
           failed = 1;
           for (int k = 0; k < NCOLS; k++)
             row[k] = NAN;
-          row[0] = f;
+          row[0] = aj_cli_hz (&cli, f);
           if (status == AJ_EUNSTABLE)
             row[NCOLS - 1] = st.floquet_max;
         }
@@ -174,7 +177,7 @@ main (int argc, char **argv)
           phase_prev = ph, lin_phase_prev = lph;
           double lin_amp1 = lin_h[1].amp;
           double v[NCOLS] = {
-            f, st.p2p * DEG, st.bias * DEG, st.ext * DEG, st.fl * DEG,
+            aj_cli_hz (&cli, f), st.p2p * DEG, st.bias * DEG, st.ext * DEG, st.fl * DEG,
             st.h[1].amp * DEG, ph * DEG, st.thd, lp.p2p * DEG, lin_amp1 * DEG, lph * DEG,
             lp.regime, lin_amp1 > 0 ? st.h[1].amp / lin_amp1 - 1 : NAN,
             (st.mean - theta_star) * DEG, lp.mean * DEG,

@@ -50,6 +50,7 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
   aj_relax_options_default (&cli->relax);
   cli->method = defaults.method;
   cli->accuracy = 1e-4 / AJ_CLI_DEG;
+  cli->tau = NAN;
   gsl_set_error_handler_off ();
   opterr = 0;                   /* we word getopt's errors ourselves */
 }
@@ -123,6 +124,15 @@ aj_cli_positive (struct aj_cli *cli, const char *opt, const char *arg)
   double v;
   if (!parse_double (arg, &v) || !(v > 0))
     bad_value (cli, opt, arg, "a finite number > 0");
+  return v;
+}
+
+double
+aj_cli_nonneg (struct aj_cli *cli, const char *opt, const char *arg)
+{
+  double v;
+  if (!parse_double (arg, &v) || !(v >= 0))
+    bad_value (cli, opt, arg, "a finite number >= 0");
   return v;
 }
 
@@ -244,6 +254,9 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
         bad_value (cli, "--atol", arg, "a finite number >= 0");
       cli->atol_given = 1;
       return 1;
+    case AJ_OPT_TAU:
+      cli->tau = aj_cli_positive (cli, "--tau", arg);
+      return 1;
     case AJ_OPT_ACCURACY:
       cli->accuracy = aj_cli_positive (cli, "--accuracy", arg) / AJ_CLI_DEG;
       return 1;
@@ -358,6 +371,28 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
           exit (AJ_EXIT_FAIL);
         }
     }
+}
+
+double
+aj_cli_hz (const struct aj_cli *cli, double f)
+{
+  return isnan (cli->tau) ? f : f / cli->tau;
+}
+
+double
+aj_cli_seconds (const struct aj_cli *cli, double t)
+{
+  return isnan (cli->tau) ? t : t * cli->tau;
+}
+
+const char *
+aj_cli_unit (const struct aj_cli *cli, const char *name, const char *suffix)
+{
+  static char buf[64];
+  if (isnan (cli->tau))
+    return name;
+  snprintf (buf, sizeof buf, "%s%s", name, suffix);
+  return buf;
 }
 
 static volatile sig_atomic_t stop_signal;
@@ -644,6 +679,9 @@ aj_cli_help_common (FILE *out)
 "      --stop-db DB     regime III when rho <= DB (-20)\n"
 "Output:\n"
 "  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
+"      --tau S          seconds per unit time (aj-dimless prints it): print\n"
+"                       frequencies in hertz and times in seconds, in columns\n"
+"                       and keys ending _hz and _s (inputs stay dimensionless)\n"
 "      --csv            comma-separated, column names as the first row\n"
 "      --quiet          no progress on stderr\n"
 "      --strict         any failed point is an error (exit 1)\n"
@@ -660,6 +698,8 @@ aj_cli_header (struct aj_cli *cli)
     return;
   fprintf (cli->out, "# %s (%s) %s\n", cli->prog, PACKAGE_NAME, aj_version ());
   aj_params_fprint (cli->out, &cli->p);
+  if (!isnan (cli->tau))
+    fprintf (cli->out, "# tau_s = %.17g\n", cli->tau);
   if (!isnan (cli->eta_eff))
     fprintf (cli->out, "# eta_eff = %.17g\n", cli->eta_eff);
   if (cli->simulates)

@@ -56,6 +56,7 @@ enum
   { "gating", required_argument, NULL, AJ_OPT_GATING }, \
   { "gravity", required_argument, NULL, AJ_OPT_GRAVITY }, \
   { "drive", required_argument, NULL, AJ_OPT_DRIVE }, \
+  { "tau", required_argument, NULL, AJ_OPT_TAU }, \
   AJ_CLI_PARAM_OPTIONS
 
 /* Tools that simulate take these too. */
@@ -97,6 +98,7 @@ struct aj_cli
   const char *out_path;      /* -o FILE, or NULL */
   char *tmp_path;            /* written, then renamed to out_path at the end */
   int csv, quiet, strict;
+  double tau;                /* --tau, seconds per unit time; NaN: not given */
   double eta_eff;            /* NaN unless --eta-eff was given */
   const char *eta_option;    /* the last --eta-a/--eta-fl/--eta-ext given */
   int mu_j_given;            /* --mu-j was on the command line */
@@ -152,6 +154,7 @@ void aj_cli_progress (struct aj_cli *cli, size_t done, size_t total);
 /* Strict numbers: the whole string, finite; exit 2 with one line otherwise. */
 double aj_cli_double (struct aj_cli *cli, const char *opt, const char *arg);
 double aj_cli_positive (struct aj_cli *cli, const char *opt, const char *arg);
+double aj_cli_nonneg (struct aj_cli *cli, const char *opt, const char *arg);
 long aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg,
                    long min, long max);
 /* An enumeration by exact name, e.g. aj_drive_names. */
@@ -180,6 +183,14 @@ void aj_cli_end_row (struct aj_cli *cli);
 void aj_cli_blank_line (struct aj_cli *cli);
 void aj_cli_kv (struct aj_cli *cli, const char *key, double v);
 void aj_cli_kv_text (struct aj_cli *cli, const char *key, const char *text);
+
+/* Units (--tau): with it, frequencies print in hertz and times in seconds,
+   under names with _hz and _s; without it, as they are. */
+double aj_cli_hz (const struct aj_cli *cli, double f);
+double aj_cli_seconds (const struct aj_cli *cli, double t);
+/* NAME, or NAME followed by SUFFIX when --tau is given (a static buffer,
+   valid until the next call). */
+const char *aj_cli_unit (const struct aj_cli *cli, const char *name, const char *suffix);
 
 /* Record output, for tools that set cli->records before aj_cli_ready.
    Between aj_cli_ready and this call the tool writes its header (it is

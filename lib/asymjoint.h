@@ -126,6 +126,59 @@ int aj_params_set_eta_eff (aj_params *p, double eta_eff);
 /* Write every field as "# name = value" lines (angles in degrees, with
    "_deg" names) so a result records how it was made. */
 void aj_params_fprint (FILE *out, const aj_params *p);
+/* V in the shortest %g form that reads back as the same double. */
+void aj_fprint_exact (FILE *out, double v);
+
+/* ------------------------------------------------------ physical joints */
+
+/* A joint in SI units (MODEL.md section 8).  Arrays are indexed AJ_FL,
+   AJ_EXT.  The model's geometry makes a muscle's moment arm at rest equal
+   to its resting length l0. */
+typedef struct
+{
+  double mass;          /* m, kg, > 0 */
+  double length;        /* l, m, > 0; the centre of mass at l/2 */
+  double gravity;       /* g, m s^-2, >= 0 */
+  double kappa_p;       /* passive stiffness, N m rad^-1, >= 0 */
+  double beta_p;        /* passive damping, N m s rad^-1, > 0 */
+  double kappa_max[2];  /* muscle stiffness per unit force, m^-1, >= 0 */
+  double beta_max[2];   /* muscle damping per unit force, s m^-1, > 0 */
+  double f_max[2];      /* muscle force scale, N, > 0 */
+  double l0[2];         /* resting length, m, > 0 */
+  double l_min[2];      /* length at full activation, m, in [0, l0) */
+  double tau;           /* time scale (the cycle period), s, > 0 */
+  double moment;        /* moment of inertia about the hinge, kg m^2, > 0;
+                           NaN: a uniform rod about its end, m l^2 / 3 */
+} aj_joint;
+
+/* mu_j from both muscles' torque scales (the paper's and MODEL.md's
+   definition: sum_i beta_max F_max L0^2 / beta_p), or from the flexor's
+   alone (the one for which the dimensionless torque times beta_p / tau is
+   the SI torque; see aj-dimless(1)). */
+typedef enum { AJ_MU_J_SUM, AJ_MU_J_FLEXOR } aj_mu_j_basis;
+extern const char *const aj_mu_j_basis_names[];  /* "sum", "flexor" */
+
+/* A knee-like joint, the defaults documented in aj-dimless(1). */
+void aj_joint_default (aj_joint *j);
+/* The fields by name ("mass", "kappa_max_fl", ..., "moment"), with units
+   and meanings for help texts: I < aj_joint_nfields (). */
+size_t aj_joint_nfields (void);
+int aj_joint_field (size_t i, const char **name, const char **unit, const char **meaning);
+/* Set or get one field by name: GSL_EDOM for a value outside its range,
+   GSL_EINVAL for an unknown name. */
+int aj_joint_set (aj_joint *j, const char *name, double value);
+int aj_joint_get (const aj_joint *j, const char *name, double *value);
+/* Every field in range and l_min < l0; *BAD_FIELD names the first that is
+   not.  GSL_EDOM if any. */
+int aj_joint_check (const aj_joint *j, const char **bad_field);
+/* The moment of inertia used: MOMENT, or m l^2 / 3 when it is NaN. */
+double aj_joint_moment (const aj_joint *j);
+/* The dimensionless groups: eta_fl, eta_ext = kappa_max tau / beta_max;
+   mu_j (by BASIS); mu_m = c_ext / c_fl with c_i = beta_max F_max l0^2 /
+   beta_p; eta_p = kappa_p tau / beta_p; gamma = m g l tau / (2 beta_p);
+   inertia = I / (beta_p tau); lmin_i = l_min / l0.  The other fields of P
+   are left as they are. */
+int aj_joint_dimless (const aj_joint *j, aj_mu_j_basis basis, aj_params *p);
 
 /* ----------------------------------------------------------------- drive */
 

@@ -181,9 +181,8 @@ aj_params_set_eta_eff (aj_params *p, double eta_eff)
   return AJ_OK;
 }
 
-/* The shortest %g form that reads back as the same double. */
-static void
-print_exact (FILE *out, double v)
+void
+aj_fprint_exact (FILE *out, double v)
 {
   char buf[40];
   for (int prec = 6; prec <= 17; prec++)
@@ -202,7 +201,7 @@ aj_params_fprint (FILE *out, const aj_params *p)
     {
       double v = *slot ((aj_params *) p, &fields[i]);
       fprintf (out, "# %s%s = ", fields[i].name, fields[i].angle ? "_deg" : "");
-      print_exact (out, fields[i].angle ? v * 180 / AJ_PI : v);
+      aj_fprint_exact (out, fields[i].angle ? v * 180 / AJ_PI : v);
       fputc ('\n', out);
     }
   fprintf (out, "# geometry = %s\n# gating = %s\n# gravity = %s\n# drive = %s\n",

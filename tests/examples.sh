@@ -24,6 +24,11 @@ if [ -n "${GNUPLOT:-}" ] && command -v "$GNUPLOT" > /dev/null; then
   sig=$(head -c 4 "$TMP/sweep/sweep.png" | od -An -c | tr -d ' ')
   [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/sweep/sweep.png")" -gt 20000 ]
   ok $? "sweep.png is a non-trivial PNG"
+  AJ_BIN="$BIN" sh "$top_srcdir/examples/joints.sh" "$TMP/joints" 2> "$TMP/jt.err"
+  ok $(( $? || $(wc -c < "$TMP/jt.err") )) "examples/joints.sh runs without complaint"
+  sig=$(head -c 4 "$TMP/joints/joints.png" | od -An -c | tr -d ' ')
+  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/joints/joints.png")" -gt 20000 ]
+  ok $? "joints.png is a non-trivial PNG"
 else
   skip "aj-bode for the plot" "gnuplot not found"
   skip "bode.gp runs" "gnuplot not found"
@@ -31,5 +36,21 @@ else
   skip "examples/sweep.sh" "gnuplot not found"
   skip "four sweeps" "gnuplot not found"
   skip "sweep.png" "gnuplot not found"
+  skip "examples/joints.sh" "gnuplot not found"
+  skip "joints.png" "gnuplot not found"
+  AJ_BIN="$BIN" sh "$top_srcdir/examples/joints.sh" "$TMP/joints" 2> "$TMP/jt.err"
 fi
+# The worked joints' numbers, in hertz: the robot joint's tau is 0.5 s, so
+# the dimensionless 0.01..100 is 0.02..200 Hz; at a = 0.1 the nonlinear
+# fundamental sits on the linear one (within 2 %) for both joints.
+for j in knee:1 robot:0.5; do
+  name=${j%%:*} tau=${j#*:}
+  f="$TMP/joints/$name-sweep-a0.1.dat"
+  grep -q '^# freq_hz ' "$f" && grep -q "^# tau_s = $tau\$" "$f" \
+    && awk -v t="$tau" '!/^#/ { n++; if (n == 1) lo = $1; hi = $1 }
+       END { exit !((lo - 0.01 / t) ^ 2 < 1e-20 && (hi - 100 / t) ^ 2 < 1e-16) }' "$f"
+  ok $? "$name joint: frequencies in hertz (0.01/tau to 100/tau, tau = $tau s)"
+  awk '!/^#/ { e = $6 / $10 - 1; if (e < 0) e = -e; if (e > m) m = e } END { exit !(m < 0.02) }' "$f"
+  ok $? "$name joint: at a = 0.1 amp1 within 2 % of the linear prediction"
+done
 done_testing

@@ -2,7 +2,7 @@
 # option a tool's --help lists is documented in its man page.
 . "$top_srcdir/tests/lib.sh"
 
-for page in aj-linear.1 aj-bode.1 aj-sim.1 aj-sweep.1 aj-relax.1 aj-map.1 libasymjoint.3 asymjoint.7; do
+for page in aj-linear.1 aj-bode.1 aj-sim.1 aj-sweep.1 aj-relax.1 aj-map.1 aj-dimless.1 libasymjoint.3 asymjoint.7; do
   f="$top_srcdir/man/$page"
   if [ -n "${GROFF:-}" ] && command -v "$GROFF" > /dev/null; then
     "$GROFF" -man -ww -z "$f" > "$TMP/groff" 2>&1
@@ -13,7 +13,7 @@ for page in aj-linear.1 aj-bode.1 aj-sim.1 aj-sweep.1 aj-relax.1 aj-map.1 libasy
   fi
 done
 
-for tool in aj-linear aj-bode aj-sim aj-sweep aj-relax aj-map; do
+for tool in aj-linear aj-bode aj-sim aj-sweep aj-relax aj-map aj-dimless; do
   "$BIN/$tool" --help | grep -o -- '--[a-z][a-z-]*' | sort -u > "$TMP/opts"
   missing=""
   while read -r opt; do

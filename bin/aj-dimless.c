@@ -1,0 +1,189 @@
+/* aj-dimless: a physical joint in SI units to the model's dimensionless
+   groups (MODEL.md section 8), as key-value lines or as options for the
+   other tools. */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "cli.h"
+
+enum { OPT_OPTS = AJ_CLI_TOOL, OPT_BASIS, OPT_BOTH, OPT_FIELD = AJ_CLI_TOOL + 64 };
+
+/* Options that set a field of both muscles. */
+static const char *const both[] = { "kappa_max", "beta_max", "f_max", "l0", "l_min", NULL };
+
+static struct aj_cli cli;
+
+/* "kappa_max_fl" -> "--kappa-max-fl" */
+static void
+option_name (const char *field, char *buf, size_t size)
+{
+  snprintf (buf, size, "--%s", field);
+  for (char *c = buf + 2; *c; c++)
+    if (*c == '_')
+      *c = '-';
+}
+
+static void
+usage (int status)
+{
+  if (status != AJ_EXIT_OK)
+    aj_cli_usage_error (&cli, "bad usage");
+  aj_joint j;
+  aj_joint_default (&j);
+  printf ("Usage: %s [OPTION]...\n"
+          "Turn a physical joint (SI units) into the model's dimensionless groups\n"
+          "and print them as 'key value' lines: eta_fl eta_ext eta_p mu_j mu_m gamma\n"
+          "inertia lmin_fl lmin_ext tau_s.  With --opts, print them as options for\n"
+          "the other tools instead, e.g. aj-bode $(%s --opts --mass 0.3).\n"
+          "Every value has a default (a knee-like joint, see aj-dimless(1)), so\n"
+          "give only what you know.\n\n"
+          "Joint (defaults in parentheses):\n", cli.prog, cli.prog);
+  for (size_t i = 0; i < aj_joint_nfields (); i++)
+    {
+      const char *name, *unit, *meaning;
+      char opt[64], def[64];
+      double v;
+      aj_joint_field (i, &name, &unit, &meaning);
+      aj_joint_get (&j, name, &v);
+      option_name (name, opt, sizeof opt);
+      if (isnan (v))
+        snprintf (def, sizeof def, "m l^2/3");
+      else
+        snprintf (def, sizeof def, "%g", v);
+      printf ("      %-16s %s, %s (%s)\n", opt, meaning, unit, def);
+    }
+  printf ("      --kappa-max, --beta-max, --f-max, --l0, --l-min X\n"
+          "                       set the flexor's and the extensor's value at once\n\n"
+          "Output:\n"
+          "      --mu-j-basis sum|flexor   mu_j from both muscles' torque scales (sum,\n"
+          "                       the paper's definition) or the flexor's alone (the\n"
+          "                       one that makes the model's torque the SI torque)\n"
+          "      --opts           print the groups as options of the other tools\n"
+          "  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
+          "      --help           this help\n"
+          "      --version        version\n"
+          "Exit status: 0 ok, 2 usage or bad value.\n");
+  exit (AJ_EXIT_OK);
+}
+
+int
+main (int argc, char **argv)
+{
+  enum { NF = 32 };
+  static char names[NF][40];
+  struct option longopts[NF + 16];
+  size_t nfields = aj_joint_nfields (), n = 0;
+  for (size_t i = 0; i < nfields && i < NF; i++)
+    {
+      const char *name, *unit, *meaning;
+      aj_joint_field (i, &name, &unit, &meaning);
+      option_name (name, names[i], sizeof names[i]);
+      longopts[n++] = (struct option) { names[i] + 2, required_argument, NULL, OPT_FIELD + (int) i };
+    }
+  static char both_names[8][40];
+  for (int b = 0; both[b]; b++)
+    {
+      option_name (both[b], both_names[b], sizeof both_names[b]);
+      longopts[n++] = (struct option) { both_names[b] + 2, required_argument, NULL, OPT_BOTH + b };
+    }
+  longopts[n++] = (struct option) { "opts", no_argument, NULL, OPT_OPTS };
+  longopts[n++] = (struct option) { "mu-j-basis", required_argument, NULL, OPT_BASIS };
+  longopts[n++] = (struct option) { "output", required_argument, NULL, 'o' };
+  longopts[n++] = (struct option) { "help", no_argument, NULL, AJ_OPT_HELP };
+  longopts[n++] = (struct option) { "version", no_argument, NULL, AJ_OPT_VERSION };
+  longopts[n] = (struct option) { NULL, 0, NULL, 0 };
+
+  aj_joint j;
+  aj_joint_default (&j);
+  int c, opts = 0;
+  aj_mu_j_basis basis = AJ_MU_J_SUM;
+  aj_cli_init (&cli, "aj-dimless");
+  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
+    {
+      const char *opt = argv[optind - 1];
+      if (c >= OPT_FIELD && c < OPT_FIELD + (int) nfields)
+        {
+          const char *name, *unit, *meaning;
+          aj_joint_field ((size_t) (c - OPT_FIELD), &name, &unit, &meaning);
+          double v = aj_cli_nonneg (&cli, names[c - OPT_FIELD], optarg);
+          if (aj_joint_set (&j, name, v) != AJ_OK)
+            aj_cli_usage_error (&cli, "%s: invalid value '%s' (expected a finite number > 0)",
+                                names[c - OPT_FIELD], optarg);
+        }
+      else if (c >= OPT_BOTH && c < OPT_BOTH + 5)
+        {
+          int b = c - OPT_BOTH;
+          char field[48];
+          double v = aj_cli_nonneg (&cli, both_names[b], optarg);
+          for (int m = 0; m < 2; m++)
+            {
+              snprintf (field, sizeof field, "%s_%s", both[b], m ? "ext" : "fl");
+              if (aj_joint_set (&j, field, v) != AJ_OK)
+                aj_cli_usage_error (&cli, "%s: invalid value '%s' (expected a finite number > 0)",
+                                    both_names[b], optarg);
+            }
+        }
+      else if (c == OPT_OPTS)
+        opts = 1;
+      else if (c == OPT_BASIS)
+        basis = aj_cli_choice (&cli, "--mu-j-basis", optarg, aj_mu_j_basis_names);
+      else if (!aj_cli_common (&cli, c, optarg, argv, usage))
+        usage (AJ_EXIT_USAGE);
+      (void) opt;
+    }
+  const char *bad;
+  if (aj_joint_check (&j, &bad) != AJ_OK)
+    {
+      int m = strcmp (bad, "l_min_ext") == 0;
+      aj_cli_usage_error (&cli, "--l-min-%s (%g m) must be below --l0-%s (%g m)",
+                          m ? "ext" : "fl", j.l_min[m], m ? "ext" : "fl", j.l0[m]);
+    }
+  aj_params p = cli.p;
+  int status = aj_joint_dimless (&j, basis, &p);
+  if (status)
+    aj_cli_usage_error (&cli, "this joint's dimensionless groups are out of the model's "
+                        "range (%s)", aj_strerror (status));
+  aj_cli_ready (&cli, argc, argv);
+
+  if (opts)
+    {
+      const char *opt[] = { "eta-fl", "eta-ext", "eta-p", "mu-j", "mu-m", "gamma",
+                            "inertia", "lmin-fl", "lmin-ext", "tau" };
+      double v[] = { p.eta_fl, p.eta_ext, p.eta_p, p.mu_j, p.mu_m, p.gamma, p.inertia,
+                     p.lmin_fl, p.lmin_ext, j.tau };
+      for (size_t i = 0; i < sizeof v / sizeof *v; i++)
+        {
+          fprintf (cli.out, "%s--%s ", i ? " " : "", opt[i]);
+          aj_fprint_exact (cli.out, v[i]);
+        }
+      fputc ('\n', cli.out);
+      return aj_cli_finish (&cli);
+    }
+  fprintf (cli.out, "# %s (%s) %s\n", cli.prog, PACKAGE_NAME, aj_version ());
+  for (size_t i = 0; i < nfields; i++)
+    {
+      const char *name, *unit, *meaning;
+      double v;
+      aj_joint_field (i, &name, &unit, &meaning);
+      aj_joint_get (&j, name, &v);
+      fprintf (cli.out, "# %s = ", name);
+      aj_fprint_exact (cli.out, isnan (v) ? aj_joint_moment (&j) : v);
+      fprintf (cli.out, " (%s%s)\n", unit, isnan (v) ? ", m l^2/3" : "");
+    }
+  fprintf (cli.out, "# mu_j_basis = %s\n", aj_mu_j_basis_names[basis]);
+  aj_cli_columns (&cli, "key value");
+  aj_cli_kv (&cli, "eta_fl", p.eta_fl);
+  aj_cli_kv (&cli, "eta_ext", p.eta_ext);
+  aj_cli_kv (&cli, "eta_p", p.eta_p);
+  aj_cli_kv (&cli, "mu_j", p.mu_j);
+  aj_cli_kv (&cli, "mu_m", p.mu_m);
+  aj_cli_kv (&cli, "gamma", p.gamma);
+  aj_cli_kv (&cli, "inertia", p.inertia);
+  aj_cli_kv (&cli, "lmin_fl", p.lmin_fl);
+  aj_cli_kv (&cli, "lmin_ext", p.lmin_ext);
+  aj_cli_kv (&cli, "tau_s", j.tau);
+  return aj_cli_finish (&cli);
+}

@@ -1,0 +1,101 @@
+# cli-dimless.sh: aj-dimless by hand (the arithmetic is in t-dimless.c),
+# --opts feeding the other tools, and --tau printing hertz and seconds in
+# every tool (each column against the run without it).
+. "$top_srcdir/tests/lib.sh"
+
+EX="--mass 2 --length 0.5 --gravity 10 --kappa-p 4 --beta-p 0.5 --kappa-max-fl 100
+    --kappa-max-ext 200 --beta-max-fl 0.5 --beta-max-ext 0.25 --f-max-fl 100 --f-max-ext 300
+    --l0-fl 0.1 --l0-ext 0.2 --l-min 0.05 --l-min-ext 0.1 --tau 2"
+run aj-dimless $EX
+ok $status "the hand-computed joint"
+bad=0
+for kv in eta_fl:400 eta_ext:1600 mu_j:7 mu_m:6 eta_p:16 gamma:20 inertia:0.166666666667 \
+          lmin_fl:0.5 lmin_ext:0.5 tau_s:2; do
+  close "$(key "$TMP/out" ${kv%%:*})" ${kv#*:} 1e-11 || { bad=1; diag "${kv%%:*} = $(key "$TMP/out" ${kv%%:*})"; }
+done
+ok $bad "eta 400 1600, mu_j 7, mu_m 6, eta_p 16, gamma 20, inertia 1/6, lmin 0.5, tau 2"
+grep -q '^# mass = 2 (kg)$' "$TMP/out" && grep -q '^# moment = 0.1666666666666666[0-9]* (kg m^2, m l^2/3)$' "$TMP/out"
+ok $? "the header records every input with its unit, and the rod's moment"
+run aj-dimless $EX --mu-j-basis flexor
+ok $(close "$(key "$TMP/out" mu_j)" 1 1e-15; echo $?) "--mu-j-basis flexor: mu_j = 1"
+
+# --opts: one line of options that the other tools take as they are.
+run aj-dimless $EX --opts
+ok $(( status != 0 || $(wc -l < "$TMP/out") != 1 )) "--opts prints one line"
+OPTS=$(cat "$TMP/out")
+run aj-linear $OPTS
+ok $status "aj-linear \$(aj-dimless --opts) runs"
+cp "$TMP/out" "$TMP/lin"
+run aj-dimless $EX
+bad=0
+for k in eta_fl eta_ext eta_p mu_j mu_m gamma inertia lmin_fl lmin_ext; do
+  h=$(sed -n "s/^# $k = //p" "$TMP/lin")
+  close "$h" "$(key "$TMP/out" $k)" 1e-11 || { bad=1; diag "$k: header $h"; }
+done
+[ "$(sed -n 's/^# tau_s = //p' "$TMP/lin")" = 2 ] || bad=1
+ok $bad "the groups arrive in the tool's header exactly (and tau_s = 2)"
+for tool in aj-bode aj-sweep aj-sim aj-relax; do
+  args=""
+  case $tool in aj-sweep) args="--points 2";; aj-sim) args="--periods 1";; esac
+  run $tool $(cat "$TMP/out" > /dev/null; echo "$OPTS") $args
+  ok $status "$tool \$(aj-dimless --opts) runs"
+done
+
+# --tau: frequencies in hertz and times in seconds, nothing else changes.
+T=0.5
+same_but () {  # same_but FILE_A FILE_B COL FACTOR: B's COL is A's times FACTOR, other columns equal
+  paste "$1" "$2" | awk -v c="$3" -v f="$4" -v n="$5" '
+    { for (i = 1; i <= n; i++) { a = $i; b = $(i + n);
+        if (i == c) { if ((b - a * f) ^ 2 > 1e-20 * (1 + a * a * f * f)) bad = 1 }
+        else if (a != b) bad = 1 } }
+    END { exit bad || NR < 1 }'
+}
+run aj-bode --points 5
+grep -v '^#' "$TMP/out" > "$TMP/a"
+run aj-bode --points 5 --tau $T
+[ "$(grep '^#' "$TMP/out" | tail -n 1)" = "# freq_hz mag mag_db phase_deg rho_db regime lin_p2p_deg" ]
+ok $? "aj-bode --tau: the first column is freq_hz"
+grep -v '^#' "$TMP/out" > "$TMP/b"
+same_but "$TMP/a" "$TMP/b" 1 2 7
+ok $? "aj-bode --tau 0.5: freq_hz = freq / 0.5, every other column unchanged"
+run aj-sweep --points 3
+grep -v '^#' "$TMP/out" > "$TMP/a"
+run aj-sweep --points 3 --tau $T
+grep -v '^#' "$TMP/out" > "$TMP/b"
+grep -q '^# freq_hz p2p_deg' "$TMP/out" && same_but "$TMP/a" "$TMP/b" 1 2 20
+ok $? "aj-sweep --tau 0.5: freq_hz = freq / 0.5, every other column unchanged"
+run aj-sim --periods 1 --samples-per-period 50
+grep -v '^#' "$TMP/out" > "$TMP/a"
+run aj-sim --periods 1 --samples-per-period 50 --tau $T
+grep -v '^#' "$TMP/out" > "$TMP/b"
+grep -q '^# t_s theta_deg omega_deg_s A_fl A_ext$' "$TMP/out" \
+  && paste "$TMP/a" "$TMP/b" | awk 'function off(x, y) { return (x - y) ^ 2 > 1e-20 * (1 + y * y) }
+       { if (off($6, $1 * 0.5) || $7 != $2 || off($8, $3 * 2) || $9 != $4 || $10 != $5) bad = 1 }
+       END { exit bad || NR < 50 }'
+ok $? "aj-sim --tau 0.5: t_s = t * 0.5, omega_deg_s = omega_deg / 0.5"
+run aj-relax --tau $T
+ok $(close "$(key "$TMP/out" tau_relax_s)" "$(awk -v x="$(key "$TMP/out" tau_relax)" 'BEGIN { printf "%.17g", x * 0.5 }')" 1e-11; echo $?) \
+  "aj-relax --tau: tau_relax_s = tau_relax * tau"
+run aj-linear --tau $T
+ok $(close "$(key "$TMP/out" wn_rad_s)" "$(awk -v x="$(key "$TMP/out" wn)" 'BEGIN { printf "%.17g", x / 0.5 }')" 1e-11 \
+     && close "$(key "$TMP/out" bandwidth_hz)" "$(awk -v x="$(key "$TMP/out" bandwidth)" 'BEGIN { printf "%.17g", x / 0.5 }')" 1e-11 \
+     && close "$(key "$TMP/out" resonance_hz)" "$(awk -v x="$(key "$TMP/out" resonance_freq)" 'BEGIN { printf "%.17g", x / 0.5 }')" 1e-11 \
+     && close "$(key "$TMP/out" freq_hz)" 2 1e-15; echo $?) \
+  "aj-linear --tau: wn_rad_s, bandwidth_hz, resonance_hz, freq_hz"
+run aj-map --x freq:0.5:5:3 --y inertia:0.05:0.2:2 --metric p2p,relax
+grep -v '^#' "$TMP/out" > "$TMP/a"
+run aj-map --x freq:0.5:5:3 --y inertia:0.05:0.2:2 --metric p2p,relax --tau $T
+grep -v '^#' "$TMP/out" > "$TMP/b"
+grep -q '^# freq_hz inertia p2p_deg relax_s$' "$TMP/out" \
+  && paste "$TMP/a" "$TMP/b" | awk 'NF == 0 { next } { if (($5 - $1 * 2) ^ 2 > 1e-20 * $5 * $5 || $6 != $2 || $7 != $3 || ($8 - $4 * 0.5) ^ 2 > 1e-20 * $8 * $8) bad = 1 } END { exit bad }'
+ok $? "aj-map --tau: the freq axis in hertz, relax in seconds"
+
+# Bad values: exit 2, one line naming the option, nothing on stdout.
+for args in "--mass 0" "--mass x" "--mass -1" "--beta-p 0" "--gravity -9.8" "--tau 0" \
+            "--tau nan" "--moment 0" "--l-min-fl 0.06" "--l0 0.01" "--kappa-max inf" \
+            "--mu-j-basis both" "--length" "--weight 3" "extra"; do
+  run aj-dimless $args
+  [ $status = 2 ] && [ ! -s "$TMP/out" ] && [ "$(wc -l < "$TMP/err")" = 1 ] && grep -q '^aj-dimless: ' "$TMP/err"
+  ok $? "aj-dimless $args: exit 2 ($(cat "$TMP/err"))"
+done
+done_testing
