@@ -63,9 +63,53 @@ tests_t_shooting_LDADD = $(TEST_LDADD)
 tests_t_dimless_LDADD = $(TEST_LDADD)
 examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
+# ------------------------------------------------------------- fuzz targets
+# With --enable-fuzzing they link with libFuzzer (make fuzz-smoke); otherwise
+# make check builds them with replay.c and runs them on the committed corpus
+# and the regression inputs (tests/fuzz-replay.sh).
+fuzz_targets = fuzz/fuzz-options fuzz/fuzz-axis fuzz/fuzz-params
+fuzz_fuzz_options_SOURCES = fuzz/fuzz-options.c fuzz/fuzz.h
+fuzz_fuzz_axis_SOURCES = fuzz/fuzz-axis.c fuzz/fuzz.h
+fuzz_fuzz_params_SOURCES = fuzz/fuzz-params.c fuzz/fuzz.h
+if FUZZING
+noinst_PROGRAMS = $(fuzz_targets)
+fuzz_fuzz_options_SOURCES += fuzz/fuzz-init.c
+fuzz_fuzz_axis_SOURCES += fuzz/fuzz-init.c
+fuzz_fuzz_params_SOURCES += fuzz/fuzz-init.c
+fuzz_fuzz_options_LDFLAGS = -fsanitize=fuzzer
+fuzz_fuzz_axis_LDFLAGS = -fsanitize=fuzzer
+fuzz_fuzz_params_LDFLAGS = -fsanitize=fuzzer
+else
+check_PROGRAMS += $(fuzz_targets)
+fuzz_fuzz_options_SOURCES += fuzz/replay.c
+fuzz_fuzz_axis_SOURCES += fuzz/replay.c
+fuzz_fuzz_params_SOURCES += fuzz/replay.c
+endif
+EXTRA_DIST_FUZZ = fuzz/corpus fuzz/regressions fuzz/fuzz-init.c fuzz/replay.c
+
+# A short fuzzing run of every target from the committed corpus (CI runs it
+# in a --enable-fuzzing build); a crash input is kept in fuzz/crashes/.
+FUZZ_SECONDS = 60
+fuzz-smoke: $(fuzz_targets)
+	@set -e; mkdir -p fuzz/crashes; \
+	for t in options axis params; do \
+	  work=fuzz/work-$$t; rm -rf $$work; mkdir -p $$work; \
+	  cp $(top_srcdir)/fuzz/corpus/$$t/* $$work/; \
+	  echo "fuzz-$$t: $(FUZZ_SECONDS) s"; \
+	  if ./fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048 \
+	       -max_len=512 -print_final_stats=1 -artifact_prefix=fuzz/crashes/$$t- \
+	       $$work $(top_srcdir)/fuzz/regressions/$$t > fuzz/fuzz-$$t.log 2>&1; then \
+	    grep -E '^(stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb)' fuzz/fuzz-$$t.log | sed "s/^/  fuzz-$$t: /"; \
+	  else \
+	    tail -n 40 fuzz/fuzz-$$t.log; echo "fuzz-$$t: a crash, kept in fuzz/crashes/"; exit 1; \
+	  fi; \
+	done
+.PHONY: fuzz-smoke
+
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
-	tests/cli-resume.sh tests/cli-cluster.sh tests/cli-dimless.sh \
+	tests/cli-resume.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
+	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
@@ -73,15 +117,15 @@ LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver
 SH_LOG_DRIVER = $(LOG_DRIVER)
 SH_LOG_COMPILER = $(SHELL)
 AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)'; \
-	GNUPLOT='$(GNUPLOT)'; GROFF='$(GROFF)'; \
-	export top_srcdir top_builddir GNUPLOT GROFF;
+	GNUPLOT='$(GNUPLOT)'; GROFF='$(GROFF)'; SANITIZED='$(enable_sanitizers)'; \
+	export top_srcdir top_builddir GNUPLOT GROFF SANITIZED;
 
 # ----------------------------------------------------------------- examples
 dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/paper/style.gp \
 	examples/paper/fig2.gp examples/paper/fig3.gp examples/paper/fig4.gp
 dist_noinst_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh examples/paper/render.sh examples/paper/claims.sh \
 	bench/run.sh
-EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md
+EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md $(EXTRA_DIST_FUZZ)
 
 # The installed library, headers and pkg-config file, used as a user would.
 installcheck-local:

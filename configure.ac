@@ -27,9 +27,34 @@ AC_SUBST([AJ_CFLAGS])
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with -fsanitize=address,undefined])],
   [], [enable_sanitizers=no])
+AC_SUBST([enable_sanitizers])
 AS_IF([test "x$enable_sanitizers" = xyes],
   [AJ_CFLAGS="$AJ_CFLAGS -fsanitize=address,undefined -fno-omit-frame-pointer"
    LDFLAGS="$LDFLAGS -fsanitize=address,undefined"])
+
+# libFuzzer harnesses (fuzz/): with clang, everything is built with
+# coverage, ASan and UBSan, and the fuzz targets link with libFuzzer;
+# make fuzz-smoke runs each for FUZZ_SECONDS.  Without it, make check
+# replays the committed corpus through the same targets.
+AC_ARG_ENABLE([fuzzing],
+  [AS_HELP_STRING([--enable-fuzzing], [build the libFuzzer harnesses (needs clang)])],
+  [], [enable_fuzzing=no])
+AS_IF([test "x$enable_fuzzing" = xyes],
+  [save_CFLAGS=$CFLAGS
+   CFLAGS="$CFLAGS -fsanitize=fuzzer"
+   AC_MSG_CHECKING([whether $CC links libFuzzer])
+   AC_LINK_IFELSE([AC_LANG_SOURCE([[
+#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput (const uint8_t *d, size_t n);
+int LLVMFuzzerTestOneInput (const uint8_t *d, size_t n) { (void) d; (void) n; return 0; }]])],
+     [AC_MSG_RESULT([yes])],
+     [AC_MSG_RESULT([no])
+      AC_MSG_ERROR([--enable-fuzzing needs clang with libFuzzer: on Debian, apt-get install clang libclang-rt-14-dev, then ./configure CC=clang --enable-fuzzing])])
+   CFLAGS=$save_CFLAGS
+   AJ_CFLAGS="$AJ_CFLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+   LDFLAGS="$LDFLAGS -fsanitize=address,undefined"])
+AM_CONDITIONAL([FUZZING], [test "x$enable_fuzzing" = xyes])
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
   [AC_MSG_ERROR([GSL >= 2.5 not found: on Debian, apt-get install libgsl-dev])])

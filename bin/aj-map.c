@@ -129,7 +129,7 @@ typedef struct
   size_t rows, total;           /* rows written, rows this run writes */
 } row_state;
 
-enum { STOPPED_BY_SIGNAL = -1000 };
+enum { STOPPED_BY_SIGNAL = -1000, WRITE_FAILED = -1001 };
 
 static int
 is_freq (const char *axis)
@@ -169,7 +169,7 @@ write_row (size_t iy, const double x[], double y, const double values[],
     return STOPPED_BY_SIGNAL;
   if (rs->failed && cli.strict)
     return rs->failed;
-  return ferror (cli.out) ? GSL_EFAILED : 0;
+  return ferror (cli.out) ? WRITE_FAILED : 0;
 }
 
 /* "K/N" with 1 <= K <= N. */
@@ -338,6 +338,8 @@ main (int argc, char **argv)
 #endif
   if (rs.signal)
     aj_cli_interrupted (&cli, rs.signal);
+  if (status == WRITE_FAILED)
+    return aj_cli_finish (&cli);  /* says why, exit 1 */
   if (status)
     aj_cli_die (&cli, status, rs.failed ? "a point failed (--strict)" : "mapping");
   return aj_cli_finish (&cli);

@@ -193,6 +193,8 @@ main (int argc, char **argv)
       int sig = aj_cli_end_record (&cli);
       if (sig)
         aj_cli_interrupted (&cli, sig);
+      if (cli.write_errno)
+        break;                  /* aj_cli_finish says why */
       if (failed && cli.strict)
         aj_cli_die (&cli, status, "a point failed (--strict)");
     }

@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 #include <sys/stat.h>
+#include <gsl/gsl_complex.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
@@ -66,7 +67,7 @@ aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
   fprintf (stderr, "; try '%s --help'\n", cli->prog);
   if (cli->tmp_path)
     remove (cli->tmp_path);
-  exit (AJ_EXIT_USAGE);
+  aj_cli_exit (AJ_EXIT_USAGE);
 }
 
 void
@@ -81,14 +82,24 @@ aj_cli_die (struct aj_cli *cli, int status, const char *what)
         fflush (cli->out);
       fprintf (stderr, "%s: the finished rows stay in %s\n", cli->prog, cli->part_path);
     }
-  exit (AJ_EXIT_FAIL);
+  aj_cli_exit (AJ_EXIT_FAIL);
 }
 
 void
 aj_cli_version (struct aj_cli *cli)
 {
   printf ("%s (%s) %s\n", cli->prog, PACKAGE_NAME, aj_version ());
-  exit (AJ_EXIT_OK);
+  aj_cli_exit (AJ_EXIT_OK);
+}
+
+jmp_buf *aj_cli_escape;
+
+void
+aj_cli_exit (int status)
+{
+  if (aj_cli_escape)
+    longjmp (*aj_cli_escape, status + 1);
+  exit (status);
 }
 
 static void
@@ -288,6 +299,10 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
     case '?':
       if (optopt > 0 && optopt < 256)
         aj_cli_usage_error (cli, "unrecognized option '-%c'", optopt);
+      if (optopt >= 256 && strchr (argv[optind - 1], '='))
+        /* getopt_long's way of saying that a flag was given a value */
+        aj_cli_usage_error (cli, "option '%.*s' takes no value", (int) strcspn (argv[optind - 1], "="),
+                            argv[optind - 1]);
       aj_cli_usage_error (cli, "unrecognized option '%s'", argv[optind - 1]);
     default:
       if (c >= AJ_OPT_PARAM && c < AJ_OPT_PARAM + NPARAM_OPTIONS)
@@ -297,6 +312,25 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
         }
       return 0;
     }
+}
+
+/* An explicit stepper on a stiff joint: its steps are bound by stability
+   (h |lambda| of order 1) to the fastest decay rate however smooth the
+   motion, so say so and name the stepper that steps over it. */
+#define STIFF_RATE 1e5          /* per unit time: >= 3e4 explicit steps per unit time */
+static void
+stiffness_note (struct aj_cli *cli)
+{
+  aj_linear lin;
+  if (cli->quiet || aj_stepper_is_implicit (cli->sim.stepper)
+      || aj_params_check (&cli->p, NULL) != AJ_OK || aj_linear_at (&cli->p, &lin) != AJ_OK)
+    return;
+  double rate = fmax (fabs (GSL_REAL (lin.pole[0])), fabs (GSL_REAL (lin.pole[1])));
+  if (rate > STIFF_RATE)
+    fprintf (stderr, "%s: warning: the joint is stiff (a linear decay rate of %.3g per unit "
+             "time): the explicit stepper %s must take steps of about 1/%.2g however smooth "
+             "the motion; --stepper bsimp (implicit) steps over it\n", cli->prog, rate,
+             aj_stepper_names[cli->sim.stepper], rate);
 }
 
 void
@@ -327,6 +361,8 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
                             cli->p.stop_db, cli->p.pass_db);
       aj_cli_usage_error (cli, "parameter %s is out of range", bad);
     }
+  if (cli->simulates)
+    stiffness_note (cli);
   if (cli->records)
     {
       if (cli->resume && !cli->out_path)
@@ -546,7 +582,8 @@ aj_cli_begin_records (struct aj_cli *cli, size_t lines, size_t record_bytes, int
 int
 aj_cli_end_record (struct aj_cli *cli)
 {
-  fflush (cli->out);
+  if (fflush (cli->out) != 0 && !cli->write_errno)
+    cli->write_errno = errno;
   return stop_signal;
 }
 
@@ -780,9 +817,10 @@ int
 aj_cli_finish (struct aj_cli *cli)
 {
   int bad = ferror (cli->out);
-  bad |= cli->out == stdout ? fflush (stdout) != 0 : fclose (cli->out) != 0;
-  if (cli->out != stdout)
-    free (cli->rowbuf);         /* stdout keeps its buffer until exit */
+  /* stdout is closed too when it carries our record buffer (as gnulib's
+     close_stdout does, which also catches a late write error). */
+  bad |= cli->out == stdout && !cli->rowbuf ? fflush (stdout) != 0 : fclose (cli->out) != 0;
+  free (cli->rowbuf);
   cli->rowbuf = NULL;
   if (cli->part_path)
     {
@@ -811,7 +849,8 @@ aj_cli_finish (struct aj_cli *cli)
   if (bad)
     {
       fprintf (stderr, "%s: writing %s: %s\n", cli->prog,
-               cli->out_path ? cli->out_path : "standard output", strerror (errno));
+               cli->out_path ? cli->out_path : "standard output",
+               strerror (cli->write_errno ? cli->write_errno : errno));
       return AJ_EXIT_FAIL;
     }
   return AJ_EXIT_OK;

@@ -5,6 +5,7 @@
 #define AJ_CLI_H
 
 #include <getopt.h>
+#include <setjmp.h>
 #include <stdio.h>
 #include "asymjoint.h"
 
@@ -124,6 +125,7 @@ struct aj_cli
   size_t records_done;       /* complete records already in FILE.part */
   char *resumed;             /* their text, when the tool asked for it */
   char *rowbuf;              /* the output buffer: one record fits */
+  int write_errno;           /* why the first failed write failed, or 0 */
 };
 
 /* Defaults, GSL's aborting error handler off. */
@@ -160,6 +162,12 @@ long aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg,
 /* An enumeration by exact name, e.g. aj_drive_names. */
 int aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
                    const char *const names[]);
+
+/* The tools' exits (usage errors, aj_cli_die, --version) go through here:
+   exit (STATUS), or, when a harness has set aj_cli_escape (the fuzzer, whose
+   process must live on), longjmp there with STATUS + 1. */
+extern jmp_buf *aj_cli_escape;
+void aj_cli_exit (int status) __attribute__ ((noreturn));
 
 /* "PROG: MESSAGE; try 'PROG --help'" on stderr, exit 2. */
 void aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)

@@ -429,7 +429,10 @@ typedef int (*aj_sim_observer) (aj_sim *s, const aj_sim_segment *seg, void *data
 int aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data);
 
 /* Integrate to T_END, filling Y (N x AJ_DIM) at the sorted times TIMES
-   (each in [current time, T_END]) by dense output. */
+   (each in [current time, T_END]) by dense output; with an implicit
+   stepper each sample is integrated to from its step's start instead (the
+   model's derivatives at the ends of a long stiff step are unfit to
+   interpolate with). */
 int aj_sim_sample (aj_sim *s, double t_end, const double times[], size_t n,
                    double y[]);
 

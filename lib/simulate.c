@@ -353,6 +353,15 @@ aj_sim_segment_eval (const aj_sim_segment *seg, double t, double y[AJ_DIM])
 }
 
 int
+aj__sim_value (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM])
+{
+  if (aj_stepper_is_implicit (s->o.stepper))
+    return aj_sim_segment_exact (s, seg, t, y);
+  aj_sim_segment_eval (seg, t, y);
+  return AJ_OK;
+}
+
+int
 aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM])
 {
   double yerr[AJ_DIM], dydt_in[AJ_DIM] = { seg->dy0[0], seg->dy0[1] };
@@ -439,11 +448,12 @@ typedef struct
 static int
 sample_step (aj_sim *s, const aj_sim_segment *seg, void *data)
 {
-  (void) s;
   sampler *sm = data;
   while (sm->next < sm->n && sm->times[sm->next] <= seg->t1)
     {
-      aj_sim_segment_eval (seg, sm->times[sm->next], sm->y + AJ_DIM * sm->next);
+      int status = aj__sim_value (s, seg, sm->times[sm->next], sm->y + AJ_DIM * sm->next);
+      if (status)
+        return status;
       sm->next++;
     }
   return 0;

@@ -80,13 +80,12 @@ start_period (period_measure *m, aj_sim *s, double period, const double y[AJ_DIM
   out->y0[0] = y[0], out->y0[1] = y[1];
 }
 
-/* Interpolated omega at fraction x of the segment. */
+/* Omega at time t inside the segment (aj__sim_value); NaN on failure. */
 static double
-omega_at (const aj_sim_segment *seg, double t)
+omega_at (aj_sim *s, const aj_sim_segment *seg, double t)
 {
   double y[AJ_DIM];
-  aj_sim_segment_eval (seg, t, y);
-  return y[1];
+  return aj__sim_value (s, seg, t, y) == AJ_OK ? y[1] : NAN;
 }
 
 /* The extremum between ta and tb, where omega changes sign: bisection on
@@ -95,10 +94,12 @@ omega_at (const aj_sim_segment *seg, double t)
 static int
 refine (aj_sim *s, const aj_sim_segment *seg, double ta, double tb, double *theta)
 {
-  double wa = omega_at (seg, ta);
+  double wa = omega_at (s, seg, ta);
   for (int i = 0; i < 60 && tb - ta > 4 * DBL_EPSILON * fabs (tb); i++)
     {
-      double tm = 0.5 * (ta + tb), wm = omega_at (seg, tm);
+      double tm = 0.5 * (ta + tb), wm = omega_at (s, seg, tm);
+      if (isnan (wm))
+        AJ_FAIL (GSL_EFAILED);
       if ((wm > 0) == (wa > 0))
         ta = tm, wa = wm;
       else
@@ -121,7 +122,9 @@ measure_step (aj_sim *s, const aj_sim_segment *seg, void *data)
       if (t > seg->t1)
         break;
       double y[AJ_DIM];
-      aj_sim_segment_eval (seg, t, y);
+      int status = aj__sim_value (s, seg, t, y);
+      if (status)
+        return status;
       w->theta[m->next++] = y[0];
     }
   /* Sign changes of omega at five points across the step. */
@@ -130,14 +133,14 @@ measure_step (aj_sim *s, const aj_sim_segment *seg, void *data)
   for (int i = 0; i < PROBES; i++)
     {
       tp[i] = seg->t0 + (seg->t1 - seg->t0) * i / (PROBES - 1);
-      wp[i] = i == 0 ? seg->y0[1] : i == PROBES - 1 ? seg->y1[1] : omega_at (seg, tp[i]);
+      wp[i] = i == 0 ? seg->y0[1] : i == PROBES - 1 ? seg->y1[1] : omega_at (s, seg, tp[i]);
     }
   for (int i = 0; i + 1 < PROBES; i++)
     {
       int is_max = wp[i] > 0 && wp[i + 1] <= 0, is_min = wp[i] < 0 && wp[i + 1] >= 0;
       if (!is_max && !is_min)
         continue;
-      double theta;
+      double theta = NAN;
       int status = refine (s, seg, tp[i], tp[i + 1], &theta);
       if (status)
         return status;

@@ -107,8 +107,13 @@ ok $(( status || $(grep -vc '^#' "$TMP/new.dat") != 3 )) "-o writes the rows"
 run aj-bode -o "$TMP/no/such/dir/x.dat"
 ok $(( status != 1 )) "an unwritable -o is exit 1"
 if [ -w /dev/full ]; then
-  "$BIN/aj-bode" > /dev/full 2> "$TMP/err"
-  ok $(( $? != 1 )) "a write error (/dev/full) is exit 1"
+  for cmd in "aj-bode" "aj-sweep --points 3" "aj-map --x eta_p:1:2:2 --y freq:1:2:2" "aj-linear" "aj-dimless"; do
+    # shellcheck disable=SC2086
+    "$BIN"/$cmd > /dev/full 2> "$TMP/err"
+    st=$?
+    [ $st = 1 ] && grep -q 'No space left on device' "$TMP/err"
+    ok $? "$cmd: a write error (/dev/full) is exit 1, and says why"
+  done
 else
   skip "a write error (/dev/full) is exit 1" "no /dev/full"
 fi
