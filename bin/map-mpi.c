@@ -52,8 +52,9 @@ aj_map_mpi_abort (int code)
   exit (code);
 }
 
-/* A message: the local row index (-1: none yet), nx statuses, nx * nmetrics
-   values. */
+/* A message: the grid row (y index; -1: none yet), nx statuses,
+   nx * nmetrics values.  Rows travel as grid indices, so a worker needs
+   none of rank 0's bookkeeping (a resumed run's first row, say). */
 static size_t
 message_len (const aj_map_spec *m)
 {
@@ -95,8 +96,7 @@ aj_map_mpi_work (const aj_map_spec *m, const aj_params *base)
       if (row < 0)
         break;
       aj_map_spec one = *m;
-      one.row_first = m->row_first + (size_t) row * m->row_step;
-      one.row_count = 1;
+      one.row_first = (size_t) row, one.row_step = 1, one.row_count = 1;
       int status = aj_map_run (&one, base, collect_row, &c);
       if (status)               /* the whole row failed (workspace allocation) */
         for (size_t i = 0; i < m->x.n; i++)
@@ -152,7 +152,7 @@ aj_map_mpi_manage (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn
                 MPI_STATUS_IGNORE);
       if (msg[0] >= 0)
         {
-          size_t r = (size_t) msg[0];
+          size_t r = ((size_t) msg[0] - m->row_first) / m->row_step;
           memcpy (slots + (r % window) * len, msg, len * sizeof *msg);
           full[r % window] = 1;
         }
@@ -178,7 +178,7 @@ aj_map_mpi_manage (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn
               continue;
             }
           if (!stop && next < nrows)
-            row = (long) next++;
+            row = (long) (m->row_first + next++ * m->row_step);
           else
             released++;
           MPI_Send (&row, 1, MPI_LONG, waiting[w], TAG_ROW, MPI_COMM_WORLD);

@@ -96,6 +96,13 @@ else
   rm -f "$TMP/mo"
   mpirun --oversubscribe -np 2 "$BIN/aj-map" $MAP -o "$TMP/mo" 2> "$TMP/err" && cmp -s "$TMP/mo" "$TMP/serial"
   ok $? "mpirun -np 2 with -o FILE: rank 0 writes FILE"
+  # a resumed run: rank 0 continues FILE.part, the workers compute the rest
+  rm -f "$TMP/mo" "$TMP/mo.part"
+  H=$(grep -c '^#' "$TMP/serial")
+  head -n $((H + 3 * 10)) "$TMP/serial" > "$TMP/mo.part"
+  mpirun --oversubscribe -np 3 "$BIN/aj-map" $MAP -o "$TMP/mo" --resume --quiet 2> "$TMP/err" \
+    && cmp -s "$TMP/mo" "$TMP/serial"
+  ok $? "mpirun -np 3 --resume of a run cut after 3 rows equals the serial run"
   mpirun --oversubscribe -np 2 "$BIN/aj-map" $MAP --metric nope > "$TMP/out" 2> "$TMP/err"
   st=$?
   [ $st != 0 ] && [ "$(grep -c 'unknown metric' "$TMP/err")" = 1 ]
