@@ -439,35 +439,34 @@ on_signal (int sig)
   stop_signal = sig;
 }
 
-/* Read PATH whole; NULL with errno on failure. */
-static char *
-read_file (const char *path, size_t *len)
+/* Read FILE.part for --resume without holding it (a 10^6-point map's is
+   tens of MB): its first HEAD_LEN bytes into HEAD_SEEN, then the offset just
+   past the last complete record (LINES newlines each) and their count;
+   their text too when TEXT is not NULL.  0, or -1 with errno. */
+static int
+scan_part (FILE *f, size_t head_len, char *head_seen, size_t *seen_len, size_t lines,
+           size_t *keep, size_t *records, FILE *text)
 {
-  FILE *f = fopen (path, "rb");
-  char *text = NULL;
-  size_t size = 0;
-  FILE *mem;
-  if (f == NULL)
-    return NULL;
-  if ((mem = open_memstream (&text, &size)) == NULL)
-    {
-      fclose (f);
-      return NULL;
-    }
   char buf[65536];
-  size_t n;
+  size_t n, pos = 0, nl = 0;
+  *seen_len = fread (head_seen, 1, head_len, f);
+  *keep = pos = *seen_len, *records = 0;
+  if (*seen_len < head_len)
+    return ferror (f) ? -1 : 0;
   while ((n = fread (buf, 1, sizeof buf, f)) > 0)
-    fwrite (buf, 1, n, mem);
-  int bad = ferror (f);
-  fclose (f);
-  if (fclose (mem) != 0 || bad)
     {
-      free (text);
-      errno = bad ? EIO : errno;
-      return NULL;
+      size_t from = 0;
+      for (size_t i = 0; i < n; i++)
+        if (buf[i] == '\n' && ++nl % lines == 0)
+          {
+            if (text)
+              fwrite (buf + from, 1, i + 1 - from, text);
+            from = i + 1;
+            *keep = pos + i + 1, ++*records;
+          }
+      pos += n;
     }
-  *len = size;
-  return text;
+  return ferror (f) ? -1 : 0;
 }
 
 /* The line where A and B first differ, in each. */
@@ -500,8 +499,7 @@ aj_cli_begin_records (struct aj_cli *cli, size_t lines, size_t record_bytes, int
   cli->out = stdout;
   if (cli->part_path)
     {
-      size_t len = 0;
-      char *old = cli->resume ? read_file (cli->part_path, &len) : NULL;
+      FILE *old = cli->resume ? fopen (cli->part_path, "rb") : NULL;
       if (old == NULL && cli->resume && errno != ENOENT)
         {
           fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
@@ -510,27 +508,34 @@ aj_cli_begin_records (struct aj_cli *cli, size_t lines, size_t record_bytes, int
       int fd;
       if (old)
         {
-          if (len < cli->head_len || memcmp (old, cli->head, cli->head_len) != 0)
+          char *seen = malloc (cli->head_len + 1);
+          size_t seen_len, keep, text_len;
+          FILE *text = want_text ? open_memstream (&cli->resumed, &text_len) : NULL;
+          if (seen == NULL || (want_text && text == NULL))
+            aj_cli_die (cli, GSL_ENOMEM, "allocating");
+          if (scan_part (old, cli->head_len, seen, &seen_len, lines, &keep, &cli->records_done,
+                         text) != 0)
+            {
+              fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
+              exit (AJ_EXIT_FAIL);
+            }
+          fclose (old);
+          if (text && fclose (text) != 0)
+            aj_cli_die (cli, GSL_ENOMEM, "allocating");
+          if (seen_len < cli->head_len && memcmp (seen, cli->head, seen_len) == 0)
+            keep = 0, cli->records_done = 0;  /* killed before its header was out */
+          else if (seen_len < cli->head_len || memcmp (seen, cli->head, cli->head_len) != 0)
             {
               char mine[256], theirs[256];
-              first_difference (cli->head, cli->head_len, old, len, mine, theirs, sizeof mine);
-              free (old);
+              first_difference (cli->head, cli->head_len, seen, seen_len, mine, theirs,
+                                sizeof mine);
+              free (seen);
               aj_cli_usage_error (cli, "--resume: %s was written by a different run "
                                   "(it has '%s' where this run has '%s'); refusing to mix them",
                                   cli->part_path, theirs, mine);
             }
+          free (seen);
           /* Keep the complete records; drop a partial one left by a kill. */
-          size_t keep = cli->head_len, nl = 0;
-          for (size_t i = cli->head_len; i < len; i++)
-            if (old[i] == '\n' && ++nl % lines == 0)
-              keep = i + 1, cli->records_done++;
-          if (want_text)
-            {
-              cli->resumed = strndup (old + cli->head_len, keep - cli->head_len);
-              if (cli->resumed == NULL)
-                aj_cli_die (cli, GSL_ENOMEM, "allocating");
-            }
-          free (old);
           if (truncate (cli->part_path, (off_t) keep) != 0
               || (fd = open (cli->part_path, O_WRONLY | O_APPEND)) < 0)
             {

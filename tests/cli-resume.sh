@@ -71,6 +71,15 @@ printf '0.0316 0.01 12.' >> "$TMP/map.part"
 "$BIN/aj-map" $MAP -o "$TMP/map" --resume 2> /dev/null && cmp -s "$TMP/map" "$TMP/map-ref"
 ok $? "aj-map: --resume drops the partial row and recomputes it"
 
+# A .part file killed before its header was out holds no rows: resumed from
+# the start (empty, or a prefix of the header).
+for cut in 0 100; do
+  rm -f "$TMP/map"
+  head -c $cut "$TMP/map-ref" > "$TMP/map.part"
+  "$BIN/aj-map" $MAP -o "$TMP/map" --resume 2> /dev/null && cmp -s "$TMP/map" "$TMP/map-ref"
+  ok $? "aj-map: --resume of a .part holding $cut bytes of the header starts over"
+done
+
 # A different run is refused, and the .part file is left alone.
 interrupt aj-map TERM "$TMP/map" $MAP
 cp "$TMP/map.part" "$TMP/keep"
