@@ -103,7 +103,6 @@ main (int argc, char **argv)
   aj_cli_init (&cli, "aj-dimless");
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     {
-      const char *opt = argv[optind - 1];
       if (c >= OPT_FIELD && c < OPT_FIELD + (int) nfields)
         {
           const char *name, *unit, *meaning;
@@ -132,7 +131,6 @@ main (int argc, char **argv)
         basis = aj_cli_choice (&cli, "--mu-j-basis", optarg, aj_mu_j_basis_names);
       else if (!aj_cli_common (&cli, c, optarg, argv, usage))
         usage (AJ_EXIT_USAGE);
-      (void) opt;
     }
   const char *bad;
   if (aj_joint_check (&j, &bad) != AJ_OK)
