@@ -140,8 +140,9 @@ main (int argc, char **argv)
   aj_cli_comment (&cli, "input", "%s", input_names[input]);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", lin->theta_star * DEG);
   aj_cli_comment (&cli, "p_rigid_deg", "%.17g", aj_response_rigid_p2p (r) * DEG);
+  /* With --tau the frequency in hertz follows, as a last column. */
   aj_cli_columns (&cli, isnan (cli.tau) ? "freq mag mag_db phase_deg rho_db regime lin_p2p_deg"
-                       : "freq_hz mag mag_db phase_deg rho_db regime lin_p2p_deg");
+                       : "freq mag mag_db phase_deg rho_db regime lin_p2p_deg freq_hz");
   double previous = 0;
   for (size_t i = 0; i < n; i++)
     {
@@ -160,13 +161,15 @@ main (int argc, char **argv)
       if (i > 0)
         phase = aj_unwrap (phase, previous);
       previous = phase;
-      aj_cli_field (&cli, aj_cli_hz (&cli, freq[i]));
+      aj_cli_field (&cli, freq[i]);
       aj_cli_field (&cli, mag);
       aj_cli_field (&cli, 20 * log10 (mag));
       aj_cli_field (&cli, phase * DEG);
       aj_cli_field (&cli, pt.rho_db);
       aj_cli_field (&cli, pt.regime);
       aj_cli_field (&cli, pt.p2p * DEG);
+      if (!isnan (cli.tau))
+        aj_cli_field (&cli, aj_cli_hz (&cli, freq[i]));
       aj_cli_end_row (&cli);
     }
   free (freq);

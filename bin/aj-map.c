@@ -152,13 +152,22 @@ write_row (size_t iy, const double x[], double y, const double values[],
                    x[ix], aj_axis_names[m->y.param], y, aj_strerror (status[ix]));
           rs->failed = status[ix];
         }
-      aj_cli_field (&cli, is_freq (aj_axis_names[m->x.param]) ? aj_cli_hz (&cli, x[ix]) : x[ix]);
-      aj_cli_field (&cli, is_freq (aj_axis_names[m->y.param]) ? aj_cli_hz (&cli, y) : y);
+      aj_cli_field (&cli, x[ix]);
+      aj_cli_field (&cli, y);
       for (size_t k = 0; k < m->nmetrics; k++)
         {
           double v = values[ix * m->nmetrics + k];
-          aj_cli_field (&cli, aj_metric_is_angle (m->metrics[k]) ? v * DEG
-                        : m->metrics[k] == AJ_METRIC_RELAX ? aj_cli_seconds (&cli, v) : v);
+          aj_cli_field (&cli, aj_metric_is_angle (m->metrics[k]) ? v * DEG : v);
+        }
+      if (!isnan (cli.tau))       /* the SI columns, last */
+        {
+          if (is_freq (aj_axis_names[m->x.param]))
+            aj_cli_field (&cli, aj_cli_hz (&cli, x[ix]));
+          if (is_freq (aj_axis_names[m->y.param]))
+            aj_cli_field (&cli, aj_cli_hz (&cli, y));
+          for (size_t k = 0; k < m->nmetrics; k++)
+            if (m->metrics[k] == AJ_METRIC_RELAX)
+              aj_cli_field (&cli, aj_cli_seconds (&cli, values[ix * m->nmetrics + k]));
         }
       aj_cli_end_row (&cli);
     }
@@ -301,17 +310,19 @@ main (int argc, char **argv)
   if (shard_n)
     aj_cli_comment (&cli, "shard", "%ld/%ld", shard_k, shard_n);
   char names[512];
-  names[0] = '\0';
-  for (int a = 0; a < 2; a++)
-    {
-      const char *name = aj_axis_names[axes[a]->param];
-      snprintf (names + strlen (names), sizeof names - strlen (names), "%s%s", a ? " " : "",
-                is_freq (name) ? aj_cli_unit (&cli, name, "_hz") : name);
-    }
+  snprintf (names, sizeof names, "%s %s", aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
   for (size_t k = 0; k < m.nmetrics; k++)
     snprintf (names + strlen (names), sizeof names - strlen (names), " %s",
-              m.metrics[k] == AJ_METRIC_RELAX ? aj_cli_unit (&cli, "relax", "_s")
-              : aj_metric_columns[m.metrics[k]]);
+              aj_metric_columns[m.metrics[k]]);
+  int si_columns = 0;           /* with --tau: a freq axis in hertz, relax in seconds */
+  if (!isnan (cli.tau))
+    {
+      for (int a = 0; a < 2; a++)
+        if (is_freq (aj_axis_names[axes[a]->param]))
+          snprintf (names + strlen (names), sizeof names - strlen (names), " freq_hz"), si_columns++;
+      if (wants_relax (&m))
+        snprintf (names + strlen (names), sizeof names - strlen (names), " relax_s"), si_columns++;
+    }
   aj_cli_columns (&cli, names);
 
   int status;
@@ -326,7 +337,7 @@ main (int argc, char **argv)
   /* A row is nx lines of up to 2 + nmetrics fields of %.12g (at most 19
      characters and a separator) and the blank line after them. */
   aj_cli_begin_records (&cli, cli.csv ? m.x.n : m.x.n + 1,
-                        m.x.n * (20 * (2 + m.nmetrics) + 1) + 1, 0);
+                        m.x.n * (20 * (2 + m.nmetrics + si_columns) + 1) + 1, 0);
   m.row_first += cli.records_done * m.row_step;   /* --resume: the rows left */
   row_state rs = { &m, 0, 0, 0, aj_map_rows (&m) };
 #ifdef HAVE_MPI

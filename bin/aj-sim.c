@@ -126,17 +126,23 @@ main (int argc, char **argv)
     aj_cli_comment (&cli, "periods_to_steady", "%lu", to_steady);
   aj_cli_comment (&cli, "steps", "%lu", stats.steps);
   aj_cli_comment (&cli, "rhs_evals", "%lu", stats.rhs_evals);
+  /* With --tau the time and rate in seconds follow, as last columns. */
   aj_cli_columns (&cli, isnan (cli.tau) ? "t theta_deg omega_deg A_fl A_ext"
-                                         : "t_s theta_deg omega_deg_s A_fl A_ext");
+                                         : "t theta_deg omega_deg A_fl A_ext t_s omega_deg_s");
   for (size_t i = 0; i < n; i++)
     {
       double A[2];
       aj_drive_activation (p, times[i], A);
-      aj_cli_field (&cli, aj_cli_seconds (&cli, times[i]));
+      aj_cli_field (&cli, times[i]);
       aj_cli_field (&cli, y[AJ_DIM * i] * DEG);
-      aj_cli_field (&cli, aj_cli_hz (&cli, y[AJ_DIM * i + 1] * DEG));
+      aj_cli_field (&cli, y[AJ_DIM * i + 1] * DEG);
       aj_cli_field (&cli, A[AJ_FL]);
       aj_cli_field (&cli, A[AJ_EXT]);
+      if (!isnan (cli.tau))
+        {
+          aj_cli_field (&cli, aj_cli_seconds (&cli, times[i]));
+          aj_cli_field (&cli, aj_cli_hz (&cli, y[AJ_DIM * i + 1] * DEG));
+        }
       aj_cli_end_row (&cli);
     }
   free (times);

@@ -122,13 +122,14 @@ main (int argc, char **argv)
 
   aj_cli_header (&cli);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
+  /* With --tau the frequency in hertz follows, as a last column. */
   aj_cli_columns (&cli, isnan (cli.tau) ? "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg "
                         "phase1_deg thd lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err "
                         "dc_deg lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet"
-                        : "freq_hz p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
+                        : "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
                         "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg "
-                        "lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet");
-  aj_cli_begin_records (&cli, 1, NCOLS * 20 + 1, 1);
+                        "lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet freq_hz");
+  aj_cli_begin_records (&cli, 1, (NCOLS + 1) * 20 + 1, 1);
   double phase_prev = NAN, lin_phase_prev = NAN;
   if (cli.records_done)
     resumed_phases (cli.resumed, &phase_prev, &lin_phase_prev);
@@ -163,7 +164,7 @@ main (int argc, char **argv)
           failed = 1;
           for (int k = 0; k < NCOLS; k++)
             row[k] = NAN;
-          row[0] = aj_cli_hz (&cli, f);
+          row[0] = f;
           if (status == AJ_EUNSTABLE)
             row[NCOLS - 1] = st.floquet_max;
         }
@@ -177,7 +178,7 @@ main (int argc, char **argv)
           phase_prev = ph, lin_phase_prev = lph;
           double lin_amp1 = lin_h[1].amp;
           double v[NCOLS] = {
-            aj_cli_hz (&cli, f), st.p2p * DEG, st.bias * DEG, st.ext * DEG, st.fl * DEG,
+            f, st.p2p * DEG, st.bias * DEG, st.ext * DEG, st.fl * DEG,
             st.h[1].amp * DEG, ph * DEG, st.thd, lp.p2p * DEG, lin_amp1 * DEG, lph * DEG,
             lp.regime, lin_amp1 > 0 ? st.h[1].amp / lin_amp1 - 1 : NAN,
             (st.mean - theta_star) * DEG, lp.mean * DEG,
@@ -189,6 +190,8 @@ main (int argc, char **argv)
         }
       for (int k = 0; k < NCOLS; k++)
         aj_cli_field (&cli, row[k]);
+      if (!isnan (cli.tau))
+        aj_cli_field (&cli, aj_cli_hz (&cli, f));
       aj_cli_end_row (&cli);
       int sig = aj_cli_end_record (&cli);
       if (sig)

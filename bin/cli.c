@@ -421,16 +421,6 @@ aj_cli_seconds (const struct aj_cli *cli, double t)
   return isnan (cli->tau) ? t : t * cli->tau;
 }
 
-const char *
-aj_cli_unit (const struct aj_cli *cli, const char *name, const char *suffix)
-{
-  static char buf[64];
-  if (isnan (cli->tau))
-    return name;
-  snprintf (buf, sizeof buf, "%s%s", name, suffix);
-  return buf;
-}
-
 static volatile sig_atomic_t stop_signal;
 
 static void
@@ -721,9 +711,10 @@ aj_cli_help_common (FILE *out)
 "      --stop-db DB     regime III when rho <= DB (-20)\n"
 "Output:\n"
 "  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
-"      --tau S          seconds per unit time (aj-dimless prints it): print\n"
-"                       frequencies in hertz and times in seconds, in columns\n"
-"                       and keys ending _hz and _s (inputs stay dimensionless)\n"
+"      --tau S          seconds per unit time (aj-dimless prints it): add\n"
+"                       frequencies in hertz and times in seconds, as last\n"
+"                       columns or keys ending _hz and _s (inputs stay\n"
+"                       dimensionless)\n"
 "      --csv            comma-separated, column names as the first row\n"
 "      --quiet          no progress on stderr\n"
 "      --strict         any failed point is an error (exit 1)\n"

@@ -192,13 +192,11 @@ void aj_cli_blank_line (struct aj_cli *cli);
 void aj_cli_kv (struct aj_cli *cli, const char *key, double v);
 void aj_cli_kv_text (struct aj_cli *cli, const char *key, const char *text);
 
-/* Units (--tau): with it, frequencies print in hertz and times in seconds,
-   under names with _hz and _s; without it, as they are. */
+/* Units (--tau): a frequency in hertz and a time in seconds, for the
+   columns and keys ending _hz and _s that tools add when --tau is given
+   (unchanged without it). */
 double aj_cli_hz (const struct aj_cli *cli, double f);
 double aj_cli_seconds (const struct aj_cli *cli, double t);
-/* NAME, or NAME followed by SUFFIX when --tau is given (a static buffer,
-   valid until the next call). */
-const char *aj_cli_unit (const struct aj_cli *cli, const char *name, const char *suffix);
 
 /* Record output, for tools that set cli->records before aj_cli_ready.
    Between aj_cli_ready and this call the tool writes its header (it is

@@ -1,6 +1,7 @@
 # joints.gp: the two physical joints of joints.sh, in hertz: nonlinear
 # steady-state amplitude (points, aj-sweep) over the linear prediction
-# (lines, aj-bode), and the phase.
+# (lines, aj-bode), and the phase; x is the freq_hz column that --tau
+# adds (the last: 8 in aj-bode, 21 in aj-sweep).
 #   gnuplot -e "dir='out'; outfile='out/joints.png'" examples/joints.gp
 if (!exists("dir")) dir = '.'
 if (exists("outfile")) {
@@ -24,9 +25,9 @@ do for [i = 1:2] {
   set format y "10^{%L}"
   set key bottom left
   unset xlabel
-  plot dir.'/'.j.'-bode.dat' u 1:($2*deg) w l lw 2 lc rgb "#444444" t "linear", \
-       dir.'/'.j.'-sweep-a0.1.dat' u 1:($6/0.1) w p pt 7 ps 0.8 lc rgb "#1f77b4" t "a = 0.1", \
-       dir.'/'.j.'-sweep-a1.dat' u 1:($6/1) w p pt 6 ps 1.1 lc rgb "#d62728" t "a = 1"
+  plot dir.'/'.j.'-bode.dat' u 8:($2*deg) w l lw 2 lc rgb "#444444" t "linear", \
+       dir.'/'.j.'-sweep-a0.1.dat' u 21:($6/0.1) w p pt 7 ps 0.8 lc rgb "#1f77b4" t "a = 0.1", \
+       dir.'/'.j.'-sweep-a1.dat' u 21:($6/1) w p pt 6 ps 1.1 lc rgb "#d62728" t "a = 1"
 }
 do for [i = 1:2] {
   j = word(names, i)
@@ -36,8 +37,8 @@ do for [i = 1:2] {
   set ylabel "phase_1  [deg]"
   set xlabel "drive frequency  [Hz]"
   set key top right
-  plot dir.'/'.j.'-bode.dat' u 1:4 w l lw 2 lc rgb "#444444" t "linear", \
-       dir.'/'.j.'-sweep-a0.1.dat' u 1:7 w p pt 7 ps 0.8 lc rgb "#1f77b4" t "a = 0.1", \
-       dir.'/'.j.'-sweep-a1.dat' u 1:7 w p pt 6 ps 1.1 lc rgb "#d62728" t "a = 1"
+  plot dir.'/'.j.'-bode.dat' u 8:4 w l lw 2 lc rgb "#444444" t "linear", \
+       dir.'/'.j.'-sweep-a0.1.dat' u 21:7 w p pt 7 ps 0.8 lc rgb "#1f77b4" t "a = 0.1", \
+       dir.'/'.j.'-sweep-a1.dat' u 21:7 w p pt 6 ps 1.1 lc rgb "#d62728" t "a = 1"
 }
 unset multiplot

@@ -41,37 +41,41 @@ for tool in aj-bode aj-sweep aj-sim aj-relax; do
   ok $status "$tool \$(aj-dimless --opts) runs"
 done
 
-# --tau: frequencies in hertz and times in seconds, nothing else changes.
+# --tau: frequencies in hertz and times in seconds as added last columns;
+# the columns without it stay as they are (CLI.md's columns are kept).
 T=0.5
-same_but () {  # same_but FILE_A FILE_B COL FACTOR: B's COL is A's times FACTOR, other columns equal
-  paste "$1" "$2" | awk -v c="$3" -v f="$4" -v n="$5" '
-    { for (i = 1; i <= n; i++) { a = $i; b = $(i + n);
-        if (i == c) { if ((b - a * f) ^ 2 > 1e-20 * (1 + a * a * f * f)) bad = 1 }
-        else if (a != b) bad = 1 } }
-    END { exit bad || NR < 1 }'
+# with_si A B SPEC: B is A's rows with extra last columns, SPEC "col:factor ..."
+# giving each added column as a column of A times a factor
+with_si () {
+  paste "$1" "$2" | awk -v spec="$3" '
+    NF == 0 { next }
+    { n = split(spec, s, " "); na = (NF - n) / 2
+      for (i = 1; i <= na; i++) if ($i != $(na + i)) bad = 1
+      for (k = 1; k <= n; k++) { split(s[k], cf, ":"); want = $(cf[1]) * cf[2]; got = $(2 * na + k)
+        if ((got - want) ^ 2 > 1e-20 * (1 + want * want)) bad = 1 }
+      rows++ }
+    END { exit bad || rows < 1 }'
 }
 run aj-bode --points 5
 grep -v '^#' "$TMP/out" > "$TMP/a"
 run aj-bode --points 5 --tau $T
-[ "$(grep '^#' "$TMP/out" | tail -n 1)" = "# freq_hz mag mag_db phase_deg rho_db regime lin_p2p_deg" ]
-ok $? "aj-bode --tau: the first column is freq_hz"
+[ "$(grep '^#' "$TMP/out" | tail -n 1)" = "# freq mag mag_db phase_deg rho_db regime lin_p2p_deg freq_hz" ]
+ok $? "aj-bode --tau: freq_hz added as the last column"
 grep -v '^#' "$TMP/out" > "$TMP/b"
-same_but "$TMP/a" "$TMP/b" 1 2 7
+with_si "$TMP/a" "$TMP/b" "1:2"
 ok $? "aj-bode --tau 0.5: freq_hz = freq / 0.5, every other column unchanged"
 run aj-sweep --points 3
 grep -v '^#' "$TMP/out" > "$TMP/a"
 run aj-sweep --points 3 --tau $T
 grep -v '^#' "$TMP/out" > "$TMP/b"
-grep -q '^# freq_hz p2p_deg' "$TMP/out" && same_but "$TMP/a" "$TMP/b" 1 2 20
-ok $? "aj-sweep --tau 0.5: freq_hz = freq / 0.5, every other column unchanged"
+grep -q '^# freq p2p_deg .* floquet freq_hz$' "$TMP/out" && with_si "$TMP/a" "$TMP/b" "1:2"
+ok $? "aj-sweep --tau 0.5: freq_hz = freq / 0.5 last, every other column unchanged"
 run aj-sim --periods 1 --samples-per-period 50
 grep -v '^#' "$TMP/out" > "$TMP/a"
 run aj-sim --periods 1 --samples-per-period 50 --tau $T
 grep -v '^#' "$TMP/out" > "$TMP/b"
-grep -q '^# t_s theta_deg omega_deg_s A_fl A_ext$' "$TMP/out" \
-  && paste "$TMP/a" "$TMP/b" | awk 'function off(x, y) { return (x - y) ^ 2 > 1e-20 * (1 + y * y) }
-       { if (off($6, $1 * 0.5) || $7 != $2 || off($8, $3 * 2) || $9 != $4 || $10 != $5) bad = 1 }
-       END { exit bad || NR < 50 }'
+grep -q '^# t theta_deg omega_deg A_fl A_ext t_s omega_deg_s$' "$TMP/out" \
+  && with_si "$TMP/a" "$TMP/b" "1:0.5 3:2" && [ "$(wc -l < "$TMP/a")" -ge 50 ]
 ok $? "aj-sim --tau 0.5: t_s = t * 0.5, omega_deg_s = omega_deg / 0.5"
 run aj-relax --tau $T
 ok $(close "$(key "$TMP/out" tau_relax_s)" "$(awk -v x="$(key "$TMP/out" tau_relax)" 'BEGIN { printf "%.17g", x * 0.5 }')" 1e-11; echo $?) \
@@ -86,9 +90,8 @@ run aj-map --x freq:0.5:5:3 --y inertia:0.05:0.2:2 --metric p2p,relax
 grep -v '^#' "$TMP/out" > "$TMP/a"
 run aj-map --x freq:0.5:5:3 --y inertia:0.05:0.2:2 --metric p2p,relax --tau $T
 grep -v '^#' "$TMP/out" > "$TMP/b"
-grep -q '^# freq_hz inertia p2p_deg relax_s$' "$TMP/out" \
-  && paste "$TMP/a" "$TMP/b" | awk 'NF == 0 { next } { if (($5 - $1 * 2) ^ 2 > 1e-20 * $5 * $5 || $6 != $2 || $7 != $3 || ($8 - $4 * 0.5) ^ 2 > 1e-20 * $8 * $8) bad = 1 } END { exit bad }'
-ok $? "aj-map --tau: the freq axis in hertz, relax in seconds"
+grep -q '^# freq inertia p2p_deg relax freq_hz relax_s$' "$TMP/out" && with_si "$TMP/a" "$TMP/b" "1:2 4:0.5"
+ok $? "aj-map --tau: a freq axis in hertz and relax in seconds, as last columns"
 
 # Bad values: exit 2, one line naming the option, nothing on stdout.
 for args in "--mass 0" "--mass x" "--mass -1" "--beta-p 0" "--gravity -9.8" "--tau 0" \

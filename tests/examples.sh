@@ -46,9 +46,9 @@ fi
 for j in knee:1 robot:0.5; do
   name=${j%%:*} tau=${j#*:}
   f="$TMP/joints/$name-sweep-a0.1.dat"
-  grep -q '^# freq_hz ' "$f" && grep -q "^# tau_s = $tau\$" "$f" \
-    && awk -v t="$tau" '!/^#/ { n++; if (n == 1) lo = $1; hi = $1 }
-       END { exit !((lo - 0.01 / t) ^ 2 < 1e-20 && (hi - 100 / t) ^ 2 < 1e-16) }' "$f"
+  grep -q '^# freq .* freq_hz$' "$f" && grep -q "^# tau_s = $tau\$" "$f" \
+    && awk -v t="$tau" '!/^#/ { n++; if (n == 1) lo = $NF; hi = $NF; if (($NF - $1 / t) ^ 2 > 1e-20 * $NF * $NF) bad = 1 }
+       END { exit bad || !((lo - 0.01 / t) ^ 2 < 1e-20 && (hi - 100 / t) ^ 2 < 1e-16) }' "$f"
   ok $? "$name joint: frequencies in hertz (0.01/tau to 100/tau, tau = $tau s)"
   awk '!/^#/ { e = $6 / $10 - 1; if (e < 0) e = -e; if (e > m) m = e } END { exit !(m < 0.02) }' "$f"
   ok $? "$name joint: at a = 0.1 amp1 within 2 % of the linear prediction"
