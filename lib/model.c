@@ -6,9 +6,12 @@
 #include "internal.h"
 #include "drive.h"
 
-void
-aj_model_torque (const aj_params *p, double theta, double omega,
-                 const double u[2], aj_torque *out)
+/* The torque, and with DERIVS its derivatives: one body for both, inlined
+   with a constant DERIVS so that the right-hand side (the hot path: every
+   stage of every step) does none of the derivative arithmetic. */
+static inline void
+torque (const aj_params *p, double theta, double omega, const double u[2], aj_torque *out,
+        const int derivs)
 {
   /* The geometry is written for theta_rest = pi/2: relabel (MODEL.md 1),
      th = theta - theta_rest + pi/2, with sin th and cos th from the
@@ -28,28 +31,46 @@ aj_model_torque (const aj_params *p, double theta, double omega,
   for (int i = 0; i < 2; i++)
     {
       double force = eta[i] * (1 - u[i] * (1 - lmin[i]) - len[i]) - dlen[i] * omega;
-      double f_theta = -eta[i] * dlen[i] - darm[i] * omega;  /* dlen' = darm */
-      double f_omega = -dlen[i];
-      double f_u = -eta[i] * (1 - lmin[i]);
+      double f_theta = 0, f_omega = 0, f_u = 0;
+      if (derivs)
+        {
+          f_theta = -eta[i] * dlen[i] - darm[i] * omega;  /* dlen' = darm */
+          f_omega = -dlen[i];
+          f_u = -eta[i] * (1 - lmin[i]);
+        }
       if (p->gating == AJ_GATING_ACTIVATION)
         {
           /* Eq. 1's sigma(A) factor: force u F, quadratic in u. */
-          f_u = force + u[i] * f_u;
-          force *= u[i], f_theta *= u[i], f_omega *= u[i];
+          if (derivs)
+            f_u = force + u[i] * f_u, f_theta *= u[i], f_omega *= u[i];
+          force *= u[i];
         }
       muscle += scale[i] * force * arm[i];
-      d_theta += scale[i] * (f_theta * arm[i] + force * darm[i]);
-      d_omega += scale[i] * f_omega * arm[i];
-      out->d_u[i] = scale[i] * f_u * arm[i];
+      if (derivs)
+        {
+          d_theta += scale[i] * (f_theta * arm[i] + force * darm[i]);
+          d_omega += scale[i] * f_omega * arm[i];
+          out->d_u[i] = scale[i] * f_u * arm[i];
+        }
     }
 
   /* The hanging load is a function of the deviation already at hand. */
   int printed_load = p->gravity == AJ_GRAVITY_PRINTED;
   double load_sin = printed_load ? sin (theta) : sin_dev;
-  double load_cos = printed_load ? cos (theta) : cos_dev;
   out->torque = muscle - p->eta_p * dev - omega - p->gamma * load_sin;
-  out->d_theta = d_theta - p->eta_p - p->gamma * load_cos;
-  out->d_omega = d_omega - 1;
+  if (derivs)
+    {
+      double load_cos = printed_load ? cos (theta) : cos_dev;
+      out->d_theta = d_theta - p->eta_p - p->gamma * load_cos;
+      out->d_omega = d_omega - 1;
+    }
+}
+
+void
+aj_model_torque (const aj_params *p, double theta, double omega,
+                 const double u[2], aj_torque *out)
+{
+  torque (p, theta, omega, u, out, 1);
 }
 
 static void
@@ -72,7 +93,7 @@ aj_model_rhs (double t, const double y[], double dydt[], void *params)
   double u[2];
   aj_torque tq;
   clipped (p, t, u, NULL);
-  aj_model_torque (p, y[0], y[1], u, &tq);
+  torque (p, y[0], y[1], u, &tq, 0);
   dydt[0] = y[1];
   dydt[1] = tq.torque / p->inertia;
   return GSL_SUCCESS;
