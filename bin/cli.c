@@ -260,9 +260,7 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
       cli->rtol_given = 1;
       return 1;
     case AJ_OPT_ATOL:
-      cli->sim.atol = aj_cli_double (cli, "--atol", arg);
-      if (!(cli->sim.atol >= 0))
-        bad_value (cli, "--atol", arg, "a finite number >= 0");
+      cli->sim.atol = aj_cli_nonneg (cli, "--atol", arg);
       cli->atol_given = 1;
       return 1;
     case AJ_OPT_TAU:

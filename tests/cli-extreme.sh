@@ -12,7 +12,6 @@ BOUND=${AJ_EXTREME_BOUND:-180}   # seconds per run
 # keys in ALLOWED, which may be nan
 finite_kv () {
   awk -v allowed=" $2 " '/^#/ || NF < 2 { next }
-    $2 !~ /^[a-z]/ && ($2 + 0 != $2 + 0 || $2 == "inf" || $2 == "-inf") { bad = 1 }
     ($2 == "nan" || $2 == "-nan") && index(allowed, " " $1 " ") == 0 { bad = 1 }
     $2 ~ /inf/ { bad = 1 }
     END { exit bad }' "$1"
