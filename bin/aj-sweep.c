@@ -146,6 +146,7 @@ main (int argc, char **argv)
       so.freq = f;
       /* the slowest linear decay rate, for the steady-state search */
       so.decay = aj_linear_decay (aj_response_linear (r));
+      so.fastest = aj_linear_fastest (aj_response_linear (r));
       status = aj_response_eval (r, f, so.nharm, lin_h, &lp);
       /* Start on the linear orbit: only the nonlinear transient is left. */
       if (!status)

@@ -320,7 +320,7 @@ static void
 stiffness_note (struct aj_cli *cli)
 {
   aj_linear lin;
-  if (cli->quiet || aj_stepper_is_implicit (cli->sim.stepper)
+  if (cli->quiet || aj_stepper_is_implicit (cli->sim.stepper) || cli->sim.stepper == AJ_STEPPER_AUTO
       || aj_params_check (&cli->p, NULL) != AJ_OK || aj_linear_at (&cli->p, &lin) != AJ_OK)
     return;
   double rate = fmax (fabs (GSL_REAL (lin.pole[0])), fabs (GSL_REAL (lin.pole[1])));
@@ -611,9 +611,11 @@ aj_cli_help_sim (FILE *out)
 {
   fputs (
 "Simulation (GSL odeiv2):\n"
-"      --stepper NAME   rk8pd (default), rkf45, rkck, rk4, rk2, rk4imp, rk2imp,\n"
-"                       rk1imp, bsimp, msadams, msbdf (implicit ones use the\n"
-"                       analytic Jacobian)\n"
+"      --stepper NAME   auto (default), rk8pd, rkf45, rkck, rk4, rk2, rk4imp,\n"
+"                       rk2imp, rk1imp, bsimp, msadams, msbdf (implicit ones\n"
+"                       use the analytic Jacobian); auto: rk8pd, or bsimp\n"
+"                       when a drive period spans more than 5000 / max|pole|\n"
+"                       (the joint is stiff for the drive)\n"
 "      --accuracy DEG   accuracy wanted on p2p, degrees (1e-4): sets --rtol\n"
 "                       to DEG/2 in radians (at most 1e-3) and --atol to\n"
 "                       rtol/1000\n"

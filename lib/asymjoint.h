@@ -246,6 +246,8 @@ gsl_complex aj_linear_h (const aj_linear *lin, int input, double freq);
 
 /* The slowest decay rate of free motion, -max Re(pole), 1/time. */
 double aj_linear_decay (const aj_linear *lin);
+/* The fastest rate of free motion, max |pole|, 1/time. */
+double aj_linear_fastest (const aj_linear *lin);
 
 /* Filter regime from rho in dB: 1 (I) when rho >= pass_db, 3 (III) when
    rho <= stop_db, 2 (II) between, 0 when rho is not a number. */
@@ -362,17 +364,19 @@ typedef enum
 {
   AJ_STEPPER_RK8PD, AJ_STEPPER_RKF45, AJ_STEPPER_RKCK, AJ_STEPPER_RK4,
   AJ_STEPPER_RK2, AJ_STEPPER_RK4IMP, AJ_STEPPER_RK2IMP, AJ_STEPPER_RK1IMP,
-  AJ_STEPPER_BSIMP, AJ_STEPPER_MSADAMS, AJ_STEPPER_MSBDF
+  AJ_STEPPER_BSIMP, AJ_STEPPER_MSADAMS, AJ_STEPPER_MSBDF,
+  AJ_STEPPER_AUTO   /* rk8pd, or bsimp for a drive period longer than
+                       5000 / max|pole| of the linearisation (stiff) */
 } aj_stepper;
 /* "rk8pd", "rkf45", "rkck", "rk4", "rk2", "rk4imp", "rk2imp", "rk1imp",
-   "bsimp", "msadams", "msbdf", NULL. */
+   "bsimp", "msadams", "msbdf", "auto", NULL. */
 extern const char *const aj_stepper_names[];
 /* 1 for the implicit steppers (they use the analytic Jacobian). */
 int aj_stepper_is_implicit (aj_stepper st);
 
 typedef struct
 {
-  aj_stepper stepper;       /* default rk8pd */
+  aj_stepper stepper;       /* default AJ_STEPPER_AUTO */
   double rtol, atol;        /* GSL's eps_rel, eps_abs (1e-10, 1e-12) */
   double h0;                /* first step, 0: a hundredth of hmax or 1e-3 */
   double hmax;              /* largest step, 0: a 32nd of the drive period
@@ -430,9 +434,10 @@ int aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data);
 
 /* Integrate to T_END, filling Y (N x AJ_DIM) at the sorted times TIMES
    (each in [current time, T_END]) by dense output; with an implicit
-   stepper each sample is integrated to from its step's start instead (the
-   model's derivatives at the ends of a long stiff step are unfit to
-   interpolate with). */
+   stepper on the model that is a cubic in theta from the step-end states
+   alone, steps capped to keep it within rtol (the model's derivatives at
+   the ends of a long stiff step are unfit to interpolate with), and on
+   another system each sample is integrated to from its step's start. */
 int aj_sim_sample (aj_sim *s, double t_end, const double times[], size_t n,
                    double y[]);
 
@@ -442,6 +447,8 @@ typedef struct
   unsigned long steps, rhs_evals, jac_evals;
 } aj_sim_stats;
 void aj_sim_stats_get (const aj_sim *s, aj_sim_stats *st);
+/* The stepper in use (what AJ_STEPPER_AUTO chose for the parameters). */
+aj_stepper aj_sim_stepper (const aj_sim *s);
 
 /* ---------------------------------------------------- periodic steady state */
 
@@ -464,7 +471,7 @@ typedef struct
   double tol;               /* period-map convergence, relative to the
                                motion's peak-to-peak (1e-9, and never
                                tighter than the simulation's rtol): on theta
-                               and omega / w, with the remaining transient
+                               and omega / max (w, fastest), with the remaining transient
                                extrapolated from the contraction per period,
                                or on the Newton step when shooting */
   double atol;              /* and an absolute floor, rad (1e-15) */
@@ -480,6 +487,12 @@ typedef struct
                                (when that is shorter than a period), a
                                fast contraction needs one measured period,
                                and a slow one goes to shooting at once */
+  double fastest;           /* the fastest linear rate max |pole| (1/time),
+                               or 0 when unknown: an offset in omega is
+                               weighed by the angle it moves free motion,
+                               omega / max (w, fastest), not omega / w (on a
+                               stiff joint a fast mode holds omega errors
+                               of the integrator that move theta little) */
 } aj_steady_options;
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */

@@ -65,3 +65,9 @@ aj_linear_decay (const aj_linear *lin)
 {
   return -fmax (GSL_REAL (lin->pole[0]), GSL_REAL (lin->pole[1]));
 }
+
+double
+aj_linear_fastest (const aj_linear *lin)
+{
+  return fmax (gsl_complex_abs (lin->pole[0]), gsl_complex_abs (lin->pole[1]));
+}

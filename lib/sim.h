@@ -11,10 +11,12 @@ int aj__sim_restart (aj_sim *s, double t0, const double y0[AJ_DIM]);
 /* The relative tolerance per step. */
 double aj__sim_rtol (const aj_sim *s);
 /* The state at t inside SEG: the quintic Hermite interpolant, or for an
-   implicit stepper one step integrated there (aj_sim_segment_exact).  On
-   a stiff problem an implicit stepper's steps are long and its states off
-   the slow manifold by its tolerance, so the model's derivatives at the
-   step ends (lambda times that offset) are not fit to interpolate with. */
+   implicit stepper a cubic in theta from the end states alone (on the
+   model, whose step cap keeps it within rtol) or one step integrated there
+   (aj_sim_segment_exact, another system).  On a stiff problem an implicit
+   stepper's steps are long and its states off the slow manifold by its
+   tolerance, so the model's derivatives at the step ends (lambda times
+   that offset) are not fit to interpolate with. */
 int aj__sim_value (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM]);
 /* Override the largest step (0: back to the default cap). */
 void aj__sim_set_hmax (aj_sim *s, double hmax);

@@ -1,6 +1,8 @@
 /* simulate.c: the aj_sim workspace around a GSL odeiv2 driver: free steps
    (never shrunk to an output grid), dense output by quintic Hermite
-   interpolation, exact evaluation inside a step, caps on steps and time. */
+   interpolation (cubic from the states for implicit steppers), exact
+   evaluation inside a step, caps on steps and time, and the automatic
+   choice between an explicit and an implicit stepper. */
 #include <config.h>
 #include <float.h>
 #include <math.h>
@@ -12,7 +14,7 @@
 #include "sim.h"
 
 const char *const aj_stepper_names[] = { "rk8pd", "rkf45", "rkck", "rk4", "rk2",
-  "rk4imp", "rk2imp", "rk1imp", "bsimp", "msadams", "msbdf", NULL };
+  "rk4imp", "rk2imp", "rk1imp", "bsimp", "msadams", "msbdf", "auto", NULL };
 
 static const gsl_odeiv2_step_type *
 stepper_type (aj_stepper st)
@@ -44,7 +46,7 @@ aj_stepper_is_implicit (aj_stepper st)
 void
 aj_sim_options_default (aj_sim_options *o)
 {
-  *o = (aj_sim_options) { .stepper = AJ_STEPPER_RK8PD, .rtol = 1e-10, .atol = 1e-12,
+  *o = (aj_sim_options) { .stepper = AJ_STEPPER_AUTO, .rtol = 1e-10, .atol = 1e-12,
                           .h0 = 0, .hmax = 0, .max_steps = 5000000, .max_time = 1e7 };
 }
 
@@ -52,7 +54,7 @@ int
 aj_sim_options_check (const aj_sim_options *o, const char **bad_field)
 {
   const char *bad = NULL;
-  if (stepper_type (o->stepper) == NULL)
+  if (stepper_type (o->stepper) == NULL && o->stepper != AJ_STEPPER_AUTO)
     bad = "stepper";
   else if (!(isfinite (o->rtol) && o->rtol >= 0 && o->rtol < 1))
     bad = "rtol";
@@ -82,10 +84,16 @@ struct aj_sim
                                    the motion rather than on the rest angle */
   gsl_odeiv2_system user;       /* what is integrated */
   gsl_odeiv2_system sys;        /* the same, counting evaluations */
-  gsl_odeiv2_driver *driver;    /* owns the stepper, control and evolve */
-  gsl_odeiv2_step *aux;         /* a one-step stepper for exact values */
+  /* One engine per stepper in use: two for AJ_STEPPER_AUTO (explicit,
+     implicit), chosen per parameter set; one otherwise. */
+  struct engine
+  {
+    aj_stepper kind;
+    gsl_odeiv2_driver *driver;  /* owns the stepper, control and evolve */
+    gsl_odeiv2_step *aux;       /* a one-step stepper for exact values */
+    gsl_odeiv2_driver *var_driver;  /* state + variational equations, made on first use */
+  } eng[2], *e;
   gsl_odeiv2_system var;        /* state + variational equations, 6-D */
-  gsl_odeiv2_driver *var_driver;  /* made on first use */
   aj_sim_options o;
   double hmax;
   /* Phases (rad, in [0, 2 pi)) where an activation crosses 0 or 1: the
@@ -191,13 +199,20 @@ next_kink (const aj_sim *s, double t)
   return best;
 }
 
-/* The largest step: the user's, else a 32nd of the drive period. */
+/* The largest step: the user's, else a 32nd of the drive period, and for
+   an implicit stepper what keeps the cubic dense output (error about
+   (h w)^4 / 384 of the motion) within rtol at the drive frequency w. */
 static double
 step_cap (const aj_sim *s)
 {
   if (s->o.hmax > 0)
     return s->o.hmax;
-  return s->is_model ? 1 / (32 * s->p.freq) : INFINITY;
+  if (!s->is_model)
+    return INFINITY;
+  double cap = 1 / (32 * s->p.freq);
+  if (aj_stepper_is_implicit (s->e->kind))
+    cap = fmin (cap, 0.5 * pow (384 * fmax (s->o.rtol, 1e-14), 0.25) / (AJ_TWO_PI * s->p.freq));
+  return cap;
 }
 
 static aj_sim *
@@ -215,25 +230,52 @@ alloc_common (const gsl_odeiv2_system *user, const aj_sim_options *o)
   return s;
 }
 
+static int
+engine_alloc (aj_sim *s, struct engine *e, aj_stepper kind)
+{
+  const gsl_odeiv2_step_type *type = stepper_type (kind);
+  e->kind = kind;
+  e->driver = gsl_odeiv2_driver_alloc_y_new (&s->sys, type, 1e-3, s->o.atol, s->o.rtol);
+  /* The multistep methods carry history, so exact values inside a step come
+     from a one-step method: the A-stable rk4imp for BDF, else the same type. */
+  const gsl_odeiv2_step_type *aux = kind == AJ_STEPPER_MSBDF ? gsl_odeiv2_step_rk4imp
+                                    : kind == AJ_STEPPER_MSADAMS ? gsl_odeiv2_step_rk8pd
+                                    : type;
+  e->aux = gsl_odeiv2_step_alloc (aux, AJ_DIM);
+  return e->driver != NULL && e->aux != NULL
+         && gsl_odeiv2_step_set_driver (e->aux, e->driver) == GSL_SUCCESS;
+}
+
+/* The engine for the model's parameters.  Automatic choice: an explicit
+   stepper's steps are bound by stability to about 1 / max|pole| however
+   slow the drive, so past AJ_STIFF_CYCLES of the fastest linear rate per
+   drive period the implicit one, whose steps follow the motion, is
+   cheaper (measured crossover in doc/bench.txt). */
+#define AJ_STIFF_CYCLES 5000
+static void
+choose_engine (aj_sim *s)
+{
+  s->e = &s->eng[0];
+  aj_linear lin;
+  if (s->o.stepper == AJ_STEPPER_AUTO && s->is_model && s->p.drive != AJ_DRIVE_NONE
+      && s->p.amplitude > 0 && s->p.freq > 0 && aj_linear_at (&s->p, &lin) == AJ_OK
+      && aj_linear_fastest (&lin) / s->p.freq > AJ_STIFF_CYCLES)
+    s->e = &s->eng[1];
+}
+
 static aj_sim *
 finish_alloc (aj_sim *s)
 {
-  const gsl_odeiv2_step_type *type = stepper_type (s->o.stepper);
-  s->hmax = step_cap (s);
-  double h0 = s->o.h0 > 0 ? s->o.h0 : isfinite (s->hmax) ? s->hmax / 100 : 1e-3;
-  s->driver = gsl_odeiv2_driver_alloc_y_new (&s->sys, type, h0, s->o.atol, s->o.rtol);
-  /* The multistep methods carry history, so exact values inside a step come
-     from a one-step method: the A-stable rk4imp for BDF, else the same type. */
-  const gsl_odeiv2_step_type *aux = s->o.stepper == AJ_STEPPER_MSBDF ? gsl_odeiv2_step_rk4imp
-                                    : s->o.stepper == AJ_STEPPER_MSADAMS ? gsl_odeiv2_step_rk8pd
-                                    : type;
-  s->aux = gsl_odeiv2_step_alloc (aux, AJ_DIM);
-  if (s->driver == NULL || s->aux == NULL
-      || gsl_odeiv2_step_set_driver (s->aux, s->driver) != GSL_SUCCESS)
+  int ok = s->o.stepper == AJ_STEPPER_AUTO
+           ? engine_alloc (s, &s->eng[0], AJ_STEPPER_RK8PD) && engine_alloc (s, &s->eng[1], AJ_STEPPER_BSIMP)
+           : engine_alloc (s, &s->eng[0], s->o.stepper);
+  if (!ok)
     {
       aj_sim_free (s);
       return NULL;
     }
+  choose_engine (s);
+  s->hmax = step_cap (s);
   double y0[AJ_DIM] = { 0, 0 };
   if (aj_sim_reset (s, 0, y0) != AJ_OK)
     {
@@ -272,12 +314,15 @@ aj_sim_free (aj_sim *s)
 {
   if (s == NULL)
     return;
-  if (s->driver)
-    gsl_odeiv2_driver_free (s->driver);
-  if (s->aux)
-    gsl_odeiv2_step_free (s->aux);
-  if (s->var_driver)
-    gsl_odeiv2_driver_free (s->var_driver);
+  for (int i = 0; i < 2; i++)
+    {
+      if (s->eng[i].driver)
+        gsl_odeiv2_driver_free (s->eng[i].driver);
+      if (s->eng[i].aux)
+        gsl_odeiv2_step_free (s->eng[i].aux);
+      if (s->eng[i].var_driver)
+        gsl_odeiv2_driver_free (s->eng[i].var_driver);
+    }
   free (s);
 }
 
@@ -291,6 +336,7 @@ aj_sim_set_params (aj_sim *s, const aj_params *p)
     AJ_FAIL (status);
   s->p = *p;
   s->offset = p->theta_rest;
+  choose_engine (s);
   s->hmax = step_cap (s);
   find_kinks (s);
   return AJ_OK;
@@ -301,10 +347,10 @@ aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM])
 {
   if (!(isfinite (t0) && isfinite (y0[0]) && isfinite (y0[1])))
     AJ_FAIL (GSL_EDOM);
-  int status = gsl_odeiv2_driver_reset (s->driver);
+  int status = gsl_odeiv2_driver_reset (s->e->driver);
   if (status)
     AJ_FAIL (status);
-  gsl_odeiv2_step_reset (s->aux);
+  gsl_odeiv2_step_reset (s->e->aux);
   memset (&s->stats, 0, sizeof s->stats);
   s->t = s->t_reset = t0;
   s->y[0] = y0[0] - s->offset, s->y[1] = y0[1];
@@ -325,6 +371,12 @@ void
 aj_sim_state (const aj_sim *s, double y[AJ_DIM])
 {
   y[0] = s->y[0] + s->offset, y[1] = s->y[1];
+}
+
+aj_stepper
+aj_sim_stepper (const aj_sim *s)
+{
+  return s->e->kind;
 }
 
 void
@@ -352,12 +404,36 @@ aj_sim_segment_eval (const aj_sim_segment *seg, double t, double y[AJ_DIM])
            + h * h * (h20 * seg->ddy0[i] + h21 * seg->ddy1[i]);
 }
 
+/* Cubic Hermite for theta from the states alone (omega is theta's exact
+   derivative), omega its derivative: no model derivative at the step
+   ends, whose error on a stiff implicit step is lambda times the state's. */
+static void
+state_hermite (const aj_sim_segment *seg, double t, double y[AJ_DIM])
+{
+  double h = seg->t1 - seg->t0;
+  if (h == 0)
+    {
+      y[0] = seg->y0[0], y[1] = seg->y0[1];
+      return;
+    }
+  double x = (t - seg->t0) / h, x2 = x * x, x3 = x2 * x;
+  double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
+  double d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d11 = 3 * x2 - 2 * x;
+  y[0] = h00 * seg->y0[0] + h01 * seg->y1[0] + h * (h10 * seg->y0[1] + h11 * seg->y1[1]);
+  y[1] = d00 * (seg->y0[0] - seg->y1[0]) / h + d10 * seg->y0[1] + d11 * seg->y1[1];
+}
+
 int
 aj__sim_value (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM])
 {
-  if (aj_stepper_is_implicit (s->o.stepper))
+  /* The model's step cap keeps the cubic within rtol; for another system
+     only an exact step is known to be. */
+  if (aj_stepper_is_implicit (s->e->kind) && !s->is_model)
     return aj_sim_segment_exact (s, seg, t, y);
-  aj_sim_segment_eval (seg, t, y);
+  if (aj_stepper_is_implicit (s->e->kind))
+    state_hermite (seg, t, y);
+  else
+    aj_sim_segment_eval (seg, t, y);
   return AJ_OK;
 }
 
@@ -369,8 +445,8 @@ aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t, double y[A
   y[0] = seg->y0[0] - s->offset, y[1] = seg->y0[1];
   if (h != 0)
     {
-      gsl_odeiv2_step_reset (s->aux);
-      int status = gsl_odeiv2_step_apply (s->aux, seg->t0, h, y, yerr, dydt_in, NULL, &s->sys);
+      gsl_odeiv2_step_reset (s->e->aux);
+      int status = gsl_odeiv2_step_apply (s->e->aux, seg->t0, h, y, yerr, dydt_in, NULL, &s->sys);
       if (status)
         AJ_FAIL (status);
     }
@@ -381,7 +457,7 @@ aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t, double y[A
 int
 aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data)
 {
-  gsl_odeiv2_driver *d = s->driver;
+  gsl_odeiv2_driver *d = s->e->driver;
   if (!(isfinite (t_end) && t_end >= s->t))
     AJ_FAIL (GSL_EDOM);
   if (t_end - s->t_reset > s->o.max_time)
@@ -538,15 +614,15 @@ int
 aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM],
                     double yT[AJ_DIM], double m[4], double *lo, double *hi)
 {
-  if (s->var_driver == NULL)
+  if (s->e->var_driver == NULL)
     {
       s->var = (gsl_odeiv2_system) { variational_rhs, variational_jac, 6, s };
-      s->var_driver = gsl_odeiv2_driver_alloc_y_new (&s->var, stepper_type (s->o.stepper),
-                                                     period / 100, s->o.atol, s->o.rtol);
-      if (s->var_driver == NULL)
+      s->e->var_driver = gsl_odeiv2_driver_alloc_y_new (&s->var, stepper_type (s->e->kind),
+                                                        period / 100, s->o.atol, s->o.rtol);
+      if (s->e->var_driver == NULL)
         AJ_FAIL (GSL_ENOMEM);
     }
-  gsl_odeiv2_driver *d = s->var_driver;
+  gsl_odeiv2_driver *d = s->e->var_driver;
   int status = gsl_odeiv2_driver_reset (d);
   if (status)
     AJ_FAIL (status);

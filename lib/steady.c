@@ -29,7 +29,8 @@ aj_steady_options_default (aj_steady_options *o, const aj_params *p)
   *o = (aj_steady_options) { .freq = p->freq, .phase = p->phase,
                              .reference = p->theta_rest, .tol = 1e-9, .atol = 1e-15,
                              .max_periods = 20000, .samples = 256, .nharm = 8,
-                             .method = AJ_STEADY_AUTO, .floquet = 0, .decay = 0 };
+                             .method = AJ_STEADY_AUTO, .floquet = 0, .decay = 0,
+                             .fastest = 0 };
 }
 
 aj_steady_ws *
@@ -180,18 +181,21 @@ multipliers (const double m[4], aj_steady *out)
 typedef struct
 {
   double period, w;
+  double omega_scale;           /* omega / omega_scale is an angle */
   int angle_periodic;
   double rel, atol;
 } steady_setup;
 
-/* The period-map residual, scaled: theta, and omega / w. */
+/* The period-map residual, scaled: theta, and omega / w (w the larger of
+   the drive's and the fastest linear rate: the angle an omega offset
+   moves free motion by). */
 static double
 residual (const steady_setup *ss, const double y0[], const double y1[], double *turns)
 {
   double dtheta = y1[0] - y0[0];
   *turns = ss->angle_periodic ? round (dtheta / AJ_TWO_PI) : 0;
   dtheta -= *turns * AJ_TWO_PI;
-  return fmax (fabs (dtheta), fabs (y1[1] - y0[1]) / ss->w);
+  return fmax (fabs (dtheta), fabs (y1[1] - y0[1]) / ss->omega_scale);
 }
 
 /* Plain integration: period after period until the boundary states agree.
@@ -293,7 +297,7 @@ shoot (aj_sim *s, const steady_setup *ss, aj_steady *out, int *found)
       /* The step, not the residual, measures the distance to the orbit: the
          residual understates it by 1 / (1 - mu) when a multiplier mu is
          near 1.  After a small step Newton's error is its square. */
-      if (fmax (fabs (step[0]), fabs (step[1]) / ss->w) <= ss->rel * (hi - lo) + ss->atol)
+      if (fmax (fabs (step[0]), fabs (step[1]) / ss->omega_scale) <= ss->rel * (hi - lo) + ss->atol)
         {
           multipliers (m, out);
           out->turns = turns;
@@ -310,7 +314,7 @@ int
 aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady *out)
 {
   if (!(isfinite (o->freq) && o->freq > 0 && o->tol > 0 && o->atol >= 0 && o->max_periods > 0
-        && o->decay >= 0 && isfinite (o->decay))
+        && o->decay >= 0 && isfinite (o->decay) && o->fastest >= 0 && isfinite (o->fastest))
       || o->nharm < 1 || o->nharm > AJ_MAX_HARMONICS || 2 * o->nharm >= w->n
       || o->samples != w->n || (unsigned) o->method > AJ_STEADY_SHOOTING)
     AJ_FAIL (GSL_EINVAL);
@@ -318,7 +322,7 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
   /* The period map's tolerance is never tighter than the integrator's
      rtol: a period of steps leaves errors of about rtol, and a tighter
      target is never met (it ran to the step cap). */
-  steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq,
+  steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq, fmax (AJ_TWO_PI * o->freq, o->fastest),
                       /* Without passive stiffness the model is 2 pi periodic in theta,
                          and a periodic state may advance by whole turns each period. */
                       p != NULL && p->eta_p == 0,

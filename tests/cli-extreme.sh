@@ -68,14 +68,15 @@ done
 timed aj-sweep --points 2 --fmin 1e3 --fmax 1e4; check "aj-sweep at f = 1e3, 1e4"
 
 # The stiff corner (J = 1e-6, eta_a = 1e7): the explicit stepper is warned
-# about; the implicit ones give the same steady state.
+# about; the implicit ones, and auto (which picks bsimp there), give the
+# same steady state.
 STIFF="--inertia 1e-6 --eta-a 1e7 --points 1 --fmin 1"
-timed aj-sweep $STIFF
+timed aj-sweep $STIFF --stepper rk8pd
 check "aj-sweep stiff corner, rk8pd"
 grep -q 'warning: the joint is stiff.*--stepper bsimp' "$TMP/err"
 ok $? "the explicit stepper on the stiff corner is warned about"
 ref=$(grep -v '^#' "$TMP/out")
-for st in bsimp rk4imp msbdf; do
+for st in auto bsimp rk4imp msbdf; do
   timed aj-sweep $STIFF --stepper $st
   check "aj-sweep stiff corner, $st"
   ! grep -q warning "$TMP/err"

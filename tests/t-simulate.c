@@ -32,10 +32,49 @@ osc_jac (double t, const double y[], double *dfdy, double dfdt[], void *params)
   return GSL_SUCCESS;
 }
 
+/* The model under bsimp on a drive slow for the joint (f = 0.01, steps
+   ~ T/50 against the poles' 1/141): its dense output, a cubic in theta from
+   the step-end states, against rk8pd's quintic at rtol 1e-12, over one
+   period sampled 512 times.  The step cap bounds the cubic's error by
+   rtol / 16 of the motion and a step's error is about rtol of it, so
+   4 rtol of the peak-to-peak is the bound. */
+static void
+implicit_dense_output (void)
+{
+  enum { N = 512 };
+  aj_params p;
+  aj_sim_options so;
+  static double times[N], yb[2 * N], yr[2 * N];
+  aj_params_default (&p);
+  p.freq = 0.01;
+  double y0[2] = { p.theta_rest, 0 }, lo = INFINITY, hi = -INFINITY, worst = 0;
+  for (int i = 0; i < N; i++)
+    times[i] = 100 + 100.0 * i / N;   /* the second period */
+  aj_sim_options_default (&so);
+  so.stepper = AJ_STEPPER_BSIMP, so.rtol = 1e-8, so.atol = 1e-11;
+  aj_sim *s = aj_sim_alloc (&p, &so);
+  aj_sim_reset (s, 0, y0);
+  int st1 = aj_sim_sample (s, 200, times, N, yb);
+  aj_sim_free (s);
+  so.stepper = AJ_STEPPER_RK8PD, so.rtol = 1e-12, so.atol = 1e-15;
+  s = aj_sim_alloc (&p, &so);
+  aj_sim_reset (s, 0, y0);
+  int st2 = aj_sim_sample (s, 200, times, N, yr);
+  aj_sim_free (s);
+  for (int i = 0; i < N; i++)
+    {
+      lo = fmin (lo, yr[2 * i]), hi = fmax (hi, yr[2 * i]);
+      worst = fmax (worst, fabs (yb[2 * i] - yr[2 * i]));
+    }
+  ok (st1 == 0 && st2 == 0 && worst < 4e-8 * (hi - lo),
+      "bsimp's dense output at f = 0.01 within 4 rtol of the motion of rk8pd's (%.2g rad, %.2g rtol)",
+      worst, worst / (1e-8 * (hi - lo)));
+}
+
 int
 main (void)
 {
-  plan (21);
+  plan (22);
   aj_sim_options so;
   aj_sim_options_default (&so);
   so.rtol = 1e-12, so.atol = 1e-14;
@@ -144,6 +183,7 @@ main (void)
   ok (aj_name_lookup (aj_stepper_names, "msbdf") == AJ_STEPPER_MSBDF
       && aj_stepper_is_implicit (AJ_STEPPER_RK4IMP) && !aj_stepper_is_implicit (AJ_STEPPER_RK8PD),
       "stepper names and kinds");
+  implicit_dense_output ();
   aj_steady_ws_free (ws);
   aj_sim_free (NULL);
   aj_steady_ws_free (NULL);

@@ -46,6 +46,68 @@ compare (const aj_params *p, const aj_sim_options *so, errors *e)
   return 0;
 }
 
+/* The steady state at P (started on the linear orbit, with the decay and
+   fastest rates the tools pass) with stepper ST at RTOL; 0 on success. */
+static int
+steady_at (const aj_params *p, aj_stepper st, double rtol, aj_steady *out, aj_stepper *used)
+{
+  aj_sim_options so;
+  aj_steady_options o;
+  double y0[2];
+  aj_sim_options_default (&so);
+  so.stepper = st, so.rtol = rtol, so.atol = rtol / 1000;
+  if (aj_response_setup (resp, p) || aj_response_orbit_start (resp, p->freq, y0))
+    return -1;
+  aj_steady_options_default (&o, p);
+  o.decay = aj_linear_decay (aj_response_linear (resp));
+  o.fastest = aj_linear_fastest (aj_response_linear (resp));
+  aj_sim *s = aj_sim_alloc (p, &so);
+  aj_sim_reset (s, 0, y0);
+  int status = aj_steady_state (s, ws, &o, out);
+  *used = aj_sim_stepper (s);
+  aj_sim_free (s);
+  return status;
+}
+
+/* A drive period much longer than the joint's fastest time scale: the
+   automatic stepper takes bsimp when the period spans more than 5000 /
+   max|pole| (checked against the closed-form |pole| = sqrt(k/J) of an
+   underdamped joint), and its steady state, found in one period, agrees
+   with rk8pd at rtol 1e-12 to the accuracy asked for (1e-3 deg: rtol
+   8.7e-6). */
+static void
+stiff_for_the_drive (void)
+{
+  aj_params p;
+  aj_linear lin;
+  aj_steady st, ref;
+  aj_stepper used;
+  aj_params_default (&p);
+  aj_linear_at (&p, &lin);
+  double rate = sqrt (lin.k / lin.inertia);
+  ok (lin.zeta < 1 && fabs (aj_linear_fastest (&lin) - rate) < 1e-12 * rate,
+      "fastest rate of the default joint: sqrt(k/J) = %.6g", rate);
+  p.freq = rate / 5000 * 1.01;
+  steady_at (&p, AJ_STEPPER_AUTO, 1e-6, &st, &used);
+  ok (used == AJ_STEPPER_RK8PD, "auto: rk8pd at f = 1.01 max|pole| / 5000");
+  p.freq = rate / 5000 / 1.01;
+  steady_at (&p, AJ_STEPPER_AUTO, 1e-6, &st, &used);
+  ok (used == AJ_STEPPER_BSIMP, "auto: bsimp at f = max|pole| / 5000 / 1.01");
+  const double freqs[] = { 0.01, 0.02 };
+  for (int i = 0; i < 2; i++)
+    {
+      p.freq = freqs[i];
+      int s1 = steady_at (&p, AJ_STEPPER_RK8PD, 1e-12, &ref, &used);
+      int s2 = steady_at (&p, AJ_STEPPER_AUTO, 1e-3 / DEG / 2, &st, &used);
+      double d = fabs (st.p2p - ref.p2p) * DEG;
+      ok (s1 == 0 && s2 == 0 && used == AJ_STEPPER_BSIMP && d < 1e-3 && st.periods == 1,
+          "f = %g: auto (bsimp) p2p within 1e-3 deg of rk8pd's (%.2g deg), in %lu period(s)",
+          freqs[i], d, st.periods);
+      d = fabs (st.h[1].amp - ref.h[1].amp) * DEG;
+      ok (d < 1e-3, "f = %g: and amp1 within 1e-3 deg (%.2g)", freqs[i], d);
+    }
+}
+
 int
 main (void)
 {
@@ -53,7 +115,7 @@ main (void)
   enum { NF = sizeof freqs / sizeof freqs[0] };
   aj_sim_options so;
   aj_params p;
-  plan (25);
+  plan (32);
   resp = aj_response_alloc (4096);
   ws = aj_steady_ws_alloc (256);
   aj_sim_options_default (&so);
@@ -149,6 +211,8 @@ main (void)
   int status = aj_steady_state (s, ws, &o, &st);
   ok (status == AJ_OK && st.periods > 5, "uncapped it converges (after %lu periods)", st.periods);
   aj_sim_free (s);
+
+  stiff_for_the_drive ();
   aj_response_free (resp);
   aj_steady_ws_free (ws);
   return exit_status ();
