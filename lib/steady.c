@@ -212,18 +212,25 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
   *converged = 0;
   *rate = NAN;
   aj_sim_state (s, prev);
-  double lowest = prev[0], highest = prev[0];
+  double lowest = prev[0], highest = prev[0], span = NAN;
+  int measured = 1;
   for (k = 1; k <= limit && !*converged; k++)
     {
-      /* Every period is measured as it goes: the one that converges is the
-         steady period, so no further period is needed. */
-      start_period (m, s, ss->period, prev, out);
-      if ((status = aj_sim_run (s, t_start + (double) k * ss->period, measure_step, m)))
+      /* A period is measured as it goes when it may be the steady one (the
+         one that converges then needs no further period); the others run
+         without dense output (no step cap, no extrema): far from
+         convergence, as on a joint that never settles, that is what a
+         period costs.  Convergence is only taken on a measured period. */
+      if (measured)
+        start_period (m, s, ss->period, prev, out);
+      if ((status = aj_sim_run (s, t_start + (double) k * ss->period, measured ? measure_step : NULL, m)))
         return status;
       aj_sim_state (s, y);
       lowest = fmin (lowest, y[0]);
       highest = fmax (highest, y[0]);
-      double d = residual (ss, prev, y, &turns);
+      if (measured)
+        span = m->max - m->min;
+      double d = residual (ss, prev, y, &turns), r = NAN;
       /* What is left of the transient is about d r / (1 - r) for a
          contraction r per period: small steps of a slow decay are not
          convergence. */
@@ -232,7 +239,7 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
         {
           /* Complex multipliers make the residual oscillate, so one small
              ratio can be luck: take the larger of the last two. */
-          double r = d / d_prev;
+          r = d / d_prev;
           if (k >= 3 && d_prev2 > 0)
             r = fmax (r, d_prev / d_prev2);
           left = r < 1 ? d * fmax (1, r / (1 - r)) : INFINITY;
@@ -240,8 +247,14 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
         }
       else if (k == 1 && prior < 0.01)
         left = d;         /* a known fast contraction: this period settled */
-      double tol = ss->rel * (m->max - m->min) + ss->atol;
-      *converged = d <= 1e-3 * tol || left <= tol;
+      double tol = ss->rel * span + ss->atol;
+      int settled = d <= 1e-3 * tol || left <= tol;
+      *converged = settled && measured;
+      /* Measure the next period when it may be the steady one: the first
+         two, after a period that settled unmeasured, or when the
+         contraction predicts it within ten times the tolerance. */
+      measured = k < 2 || settled
+                 || (r < 1 && (r * d <= 1e-3 * tol || r * d * fmax (1, r / (1 - r)) <= 10 * tol));
       d_prev2 = d_prev;
       d_prev = d;
       prev[0] = y[0], prev[1] = y[1];
