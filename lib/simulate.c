@@ -124,12 +124,13 @@ counted_jac (double t, const double x[], double *dfdy, double dfdt[], void *data
   return s->user.jacobian (t, y, dfdy, dfdt, s->user.params);
 }
 
-/* y' and y'' = (df/dy) y' + df/dt at (t, y), for the Hermite interpolant. */
+/* y' and y'' = (df/dy) y' + df/dt at (t, y), for the Hermite interpolant;
+   y' is taken as given when KNOWN_DY (a stepper's exact dydt_out). */
 static int
-derivatives (aj_sim *s, double t, const double y[], double dy[], double ddy[])
+derivatives_known (aj_sim *s, double t, const double y[], double dy[], double ddy[], int known_dy)
 {
   double jac[AJ_DIM * AJ_DIM], dfdt[AJ_DIM];
-  int status = counted_rhs (t, y, dy, s);
+  int status = known_dy ? GSL_SUCCESS : counted_rhs (t, y, dy, s);
   if (status == GSL_SUCCESS)
     status = counted_jac (t, y, jac, dfdt, s);
   if (status != GSL_SUCCESS)
@@ -141,6 +142,12 @@ derivatives (aj_sim *s, double t, const double y[], double dy[], double ddy[])
         ddy[i] += jac[i * AJ_DIM + j] * dy[j];
     }
   return GSL_SUCCESS;
+}
+
+static int
+derivatives (aj_sim *s, double t, const double y[], double dy[], double ddy[])
+{
+  return derivatives_known (s, t, y, dy, ddy, 0);
 }
 
 /* The drive phases where sigma(A_i) has a kink: A_i = alpha + beta sin tau
@@ -500,7 +507,13 @@ aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data)
       s->have_derivs = 0;
       if (obs != NULL)
         {
-          if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy)) != GSL_SUCCESS)
+          /* A one-step stepper that evaluated f at the step's end already
+             has y' there (the multistep ones' dydt_out is their own). */
+          int known = d->s->type->gives_exact_dydt_out && s->e->kind != AJ_STEPPER_MSADAMS
+                      && s->e->kind != AJ_STEPPER_MSBDF;
+          if (known)
+            memcpy (s->dy, d->e->dydt_out, sizeof s->dy);
+          if ((status = derivatives_known (s, s->t, s->y, s->dy, s->ddy, known)) != GSL_SUCCESS)
             AJ_FAIL (status);
           s->have_derivs = 1;
           seg.t1 = s->t;
