@@ -379,8 +379,9 @@ typedef struct
   aj_stepper stepper;       /* default AJ_STEPPER_AUTO */
   double rtol, atol;        /* GSL's eps_rel, eps_abs (1e-10, 1e-12) */
   double h0;                /* first step, 0: a hundredth of hmax or 1e-3 */
-  double hmax;              /* largest step, 0: a 32nd of the drive period
-                               (keeps dense output accurate to ~1e-9) */
+  double hmax;              /* largest step, 0: what keeps dense output
+                               within rtol/16 of the motion at the drive
+                               frequency (at most an 8th of the period) */
   unsigned long max_steps;  /* steps allowed after each reset (5e6) */
   double max_time;          /* simulated time allowed after each reset (1e7) */
 } aj_sim_options;

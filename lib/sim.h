@@ -18,6 +18,12 @@ double aj__sim_rtol (const aj_sim *s);
    tolerance, so the model's derivatives at the step ends (lambda times
    that offset) are not fit to interpolate with. */
 int aj__sim_value (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM]);
+/* aj_sim_run without an observer but with the steps one would take: the
+   dense-output step cap kept, so that the states reached are those an
+   observed run reaches. */
+int aj__sim_run_capped (aj_sim *s, double t_end);
+/* The right-hand side at (t, y), y[0] being theta (counted as work). */
+int aj__sim_rhs (aj_sim *s, double t, const double y[AJ_DIM], double dydt[AJ_DIM]);
 /* Override the largest step (0: back to the default cap). */
 void aj__sim_set_hmax (aj_sim *s, double hmax);
 /* The period map and its derivative: integrate the state and the

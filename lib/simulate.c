@@ -206,9 +206,10 @@ next_kink (const aj_sim *s, double t)
   return best;
 }
 
-/* The largest step: the user's, else a 32nd of the drive period, and for
-   an implicit stepper what keeps the cubic dense output (error about
-   (h w)^4 / 384 of the motion) within rtol at the drive frequency w. */
+/* The largest step: the user's, else what keeps the dense output within
+   rtol / 16 of the motion at the drive frequency w: (w h)^6 / 46080 for
+   the quintic Hermite, (w h)^4 / 384 for an implicit stepper's cubic, and
+   never over an 8th of the period (the extrema probes). */
 static double
 step_cap (const aj_sim *s)
 {
@@ -216,9 +217,10 @@ step_cap (const aj_sim *s)
     return s->o.hmax;
   if (!s->is_model)
     return INFINITY;
-  double cap = 1 / (32 * s->p.freq);
+  double w = AJ_TWO_PI * s->p.freq, rtol = fmax (s->o.rtol, 1e-14);
+  double cap = fmin (1 / (8 * s->p.freq), pow (2880 * rtol, 1.0 / 6) / w);
   if (aj_stepper_is_implicit (s->e->kind))
-    cap = fmin (cap, 0.5 * pow (384 * fmax (s->o.rtol, 1e-14), 0.25) / (AJ_TWO_PI * s->p.freq));
+    cap = fmin (cap, pow (24 * rtol, 0.25) / w);
   return cap;
 }
 
@@ -461,17 +463,17 @@ aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t, double y[A
   return AJ_OK;
 }
 
-int
-aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data)
+static int
+run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
 {
   gsl_odeiv2_driver *d = s->e->driver;
   if (!(isfinite (t_end) && t_end >= s->t))
     AJ_FAIL (GSL_EDOM);
   if (t_end - s->t_reset > s->o.max_time)
     AJ_FAIL (AJ_ETIMECAP);
-  /* Without an observer no dense output is needed: no step cap and no
-     derivatives at the step ends. */
-  double hmax = obs != NULL ? s->hmax : (s->o.hmax > 0 ? s->o.hmax : INFINITY);
+  /* Without an observer no dense output is needed: no derivatives at the
+     step ends, and no step cap unless asked for. */
+  double hmax = capped ? s->hmax : (s->o.hmax > 0 ? s->o.hmax : INFINITY);
   double kink = next_kink (s, s->t);
   if (obs != NULL && !s->have_derivs)
     {
@@ -527,6 +529,18 @@ aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data)
   return AJ_OK;
 }
 
+int
+aj_sim_run (aj_sim *s, double t_end, aj_sim_observer obs, void *data)
+{
+  return run (s, t_end, obs, data, obs != NULL);
+}
+
+int
+aj__sim_run_capped (aj_sim *s, double t_end)
+{
+  return run (s, t_end, NULL, NULL, 1);
+}
+
 typedef struct
 {
   const double *times;
@@ -567,6 +581,16 @@ const aj_params *
 aj__sim_params (const aj_sim *s)
 {
   return s->is_model ? &s->p : NULL;
+}
+
+int
+aj__sim_rhs (aj_sim *s, double t, const double y[AJ_DIM], double dydt[AJ_DIM])
+{
+  double x[AJ_DIM] = { y[0] - s->offset, y[1] };
+  int status = counted_rhs (t, x, dydt, s);
+  if (status != GSL_SUCCESS)
+    AJ_FAIL (status);
+  return AJ_OK;
 }
 
 void

@@ -90,8 +90,11 @@ omega_at (aj_sim *s, const aj_sim_segment *seg, double t)
 }
 
 /* The extremum between ta and tb, where omega changes sign: bisection on
-   the interpolant, then the state there to the integrator's accuracy (an
-   error delta in the time moves theta only by theta'' delta^2 / 2). */
+   the interpolant, then Newton on the exact omega (omega' from the model)
+   and the state there to the integrator's accuracy.  An error delta in the
+   time moves theta by theta'' delta^2 / 2, and at a sharp turn (a bounce
+   off a muscle's limit, theta'' of order 1e5) the interpolant's delta is
+   not small enough for that. */
 static int
 refine (aj_sim *s, const aj_sim_segment *seg, double ta, double tb, double *theta)
 {
@@ -106,8 +109,22 @@ refine (aj_sim *s, const aj_sim_segment *seg, double ta, double tb, double *thet
       else
         tb = tm;
     }
-  double y[AJ_DIM];
-  int status = aj_sim_segment_exact (s, seg, 0.5 * (ta + tb), y);
+  double y[AJ_DIM], dydt[AJ_DIM], t = 0.5 * (ta + tb), lo = seg->t0, hi = seg->t1;
+  int status = aj_sim_segment_exact (s, seg, t, y);
+  for (int i = 0; i < 3 && status == AJ_OK; i++)
+    {
+      if ((status = aj__sim_rhs (s, t, y, dydt)))
+        return status;
+      double next = t - y[1] / dydt[1];
+      if (!(next > lo && next < hi) || fabs (next - t) <= 4 * DBL_EPSILON * fabs (t))
+        break;
+      double yn[AJ_DIM];
+      if ((status = aj_sim_segment_exact (s, seg, next, yn)))
+        return status;
+      if (fabs (yn[1]) >= fabs (y[1]))
+        break;          /* no better: keep what the bisection found */
+      t = next, y[0] = yn[0], y[1] = yn[1];
+    }
   *theta = y[0];
   return status;
 }
@@ -212,18 +229,21 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
   *converged = 0;
   *rate = NAN;
   aj_sim_state (s, prev);
-  double lowest = prev[0], highest = prev[0], span = NAN;
-  int measured = 1;
+  double lowest = prev[0], highest = prev[0], span = NAN, tol_settled = NAN;
+  int measured = 1, settled_unmeasured = 0;
   for (k = 1; k <= limit && !*converged; k++)
     {
       /* A period is measured as it goes when it may be the steady one (the
-         one that converges then needs no further period); the others run
-         without dense output (no step cap, no extrema): far from
-         convergence, as on a joint that never settles, that is what a
-         period costs.  Convergence is only taken on a measured period. */
+         one that converges then needs no further period); the others take
+         the same steps without the dense output (no Hermite derivatives,
+         samples or extrema).  The same steps: a period map integrated
+         with other steps has its fixed point elsewhere by the integration
+         error, and comparing the two would read that as a transient.
+         Convergence is only taken on a measured period. */
       if (measured)
         start_period (m, s, ss->period, prev, out);
-      if ((status = aj_sim_run (s, t_start + (double) k * ss->period, measured ? measure_step : NULL, m)))
+      double t_end = t_start + (double) k * ss->period;
+      if ((status = measured ? aj_sim_run (s, t_end, measure_step, m) : aj__sim_run_capped (s, t_end)))
         return status;
       aj_sim_state (s, y);
       lowest = fmin (lowest, y[0]);
@@ -249,7 +269,12 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
         left = d;         /* a known fast contraction: this period settled */
       double tol = ss->rel * span + ss->atol;
       int settled = d <= 1e-3 * tol || left <= tol;
-      *converged = settled && measured;
+      /* A period that starts where an unmeasured one settled is the steady
+         one (same steps, so the same map), unless the motion turned out
+         smaller than the peak-to-peak the tolerance was taken from. */
+      *converged = measured && (settled || (settled_unmeasured && tol_settled <= 2 * tol));
+      settled_unmeasured = settled && !measured;
+      tol_settled = tol;
       /* Measure the next period when it may be the steady one: the first
          two, after a period that settled unmeasured, or when the
          contraction predicts it within ten times the tolerance. */
