@@ -623,7 +623,7 @@ aj_cli_help_sim (FILE *out)
 "      --atol X         absolute tolerance per step, >= 0 (from --accuracy)\n"
 "      --max-periods N  periods allowed to reach the steady state (20000)\n"
 "      --steady-tol X   period-to-period convergence, relative to the\n"
-"                       motion's peak-to-peak (1e-9; never tighter than rtol)\n"
+"                       motion's peak-to-peak (1e-9; never tighter than rtol/2)\n"
 "      --harmonics K    harmonics measured, 1..64 (8)\n",
          out);
 }

@@ -471,7 +471,7 @@ typedef struct
   double reference;         /* angle that ext, fl and bias are measured from */
   double tol;               /* period-map convergence, relative to the
                                motion's peak-to-peak (1e-9, and never
-                               tighter than the simulation's rtol): on theta
+                               tighter than the simulation's rtol/2): on theta
                                and omega / max (w, fastest), with the remaining transient
                                extrapolated from the contraction per period,
                                or on the Newton step when shooting */

@@ -357,14 +357,18 @@ aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_stea
       || o->samples != w->n || (unsigned) o->method > AJ_STEADY_SHOOTING)
     AJ_FAIL (GSL_EINVAL);
   const aj_params *p = aj__sim_params (s);
-  /* The period map's tolerance is never tighter than the integrator's
-     rtol: a period of steps leaves errors of about rtol, and a tighter
-     target is never met (it ran to the step cap). */
+  /* The period map's tolerance is never tighter than half the
+     integrator's rtol (relative to the peak-to-peak, so rtol of the
+     amplitude): a period of steps leaves errors of about rtol of the
+     state, and a tighter target is never met (it ran to the step cap).
+     Not rtol of the peak-to-peak: the state then settles only to within
+     the accuracy asked of p2p (--accuracy sets rtol to half of it), and
+     near resonance p2p was off by up to 1.1 times it. */
   steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq, fmax (AJ_TWO_PI * o->freq, o->fastest),
                       /* Without passive stiffness the model is 2 pi periodic in theta,
                          and a periodic state may advance by whole turns each period. */
                       p != NULL && p->eta_p == 0,
-                      fmax (o->tol, aj__sim_rtol (s)), o->atol };
+                      fmax (o->tol, aj__sim_rtol (s) / 2), o->atol };
   int status, converged = 0, found = 0;
   double rate = NAN;
   period_measure m = { w, 0, 1 / o->freq, 1, 0, 0 };
