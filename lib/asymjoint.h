@@ -338,8 +338,10 @@ int aj_response_eval (aj_response *r, double freq, size_t nharm,
 int aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM]);
 
 /* P_rigid (rad): the linear p2p of the rigid reference (eta_p = gamma = 0,
-   its own equilibrium, w -> 0).  0 when that reference has no gain. */
-double aj_response_rigid_p2p (const aj_response *r);
+   its own equilibrium, w -> 0).  0 when that reference has no gain.
+   Computed on first use after a setup (a nonlinear map needs only the
+   orbit start); NaN before any successful setup. */
+double aj_response_rigid_p2p (aj_response *r);
 
 /* Operating-point summary of MODEL.md section 4, for aj-linear. */
 typedef struct

@@ -224,19 +224,25 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
   int want_floquet = wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_FLOQUET);
   int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO)
                 || wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_EVALS);
-  int need_lin = need_nl || wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME);
+  int want_lin = wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME) || wants (m, AJ_METRIC_NL_RATIO, AJ_METRIC_NL_RATIO);
+  int need_lin = need_nl || want_lin;
   int status;
   for (int k = 0; k < AJ_NMETRICS; k++)
     v[k] = NAN;
   if (need_lin)
     {
       aj_response_point lp;
+      /* The set-up gives the orbit start; the prediction itself only when
+         a metric asks for it. */
       if ((status = aj_response_setup (w->resp, p))
-          || (status = aj_response_eval (w->resp, p->freq, 0, NULL, &lp)))
+          || (want_lin && (status = aj_response_eval (w->resp, p->freq, 0, NULL, &lp))))
         return status;
-      v[AJ_METRIC_LIN_P2P] = lp.p2p;
-      v[AJ_METRIC_RHO] = lp.rho_db;
-      v[AJ_METRIC_REGIME] = lp.regime;
+      if (want_lin)
+        {
+          v[AJ_METRIC_LIN_P2P] = lp.p2p;
+          v[AJ_METRIC_RHO] = lp.rho_db;
+          v[AJ_METRIC_REGIME] = lp.regime;
+        }
     }
   if (need_nl)
     {

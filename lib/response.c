@@ -32,6 +32,8 @@ struct aj_response
   double scale;                /* 1, or 0 when a = 0: what is reported */
   double p_rigid_eff;          /* P_rigid at a_eff */
   int ready;
+  int rigid_ready;             /* p_rigid_eff computed (on first use: a
+                                  nonlinear map needs only the orbit start) */
 };
 
 aj_response *
@@ -154,27 +156,38 @@ aj_response_setup (aj_response *r, const aj_params *p)
     {
       double alpha = A0[i], beta = A1[i] - A0[i];
       for (size_t j = 0; j < n; j++)
-        r->u[i][j] = aj_clip (alpha + beta * r->sine[j]) - u0[i];
+        r->u[i][j] = aj__clip (alpha + beta * r->sine[j]) - u0[i];
       memcpy (r->signal, r->u[i], n * sizeof *r->signal);
       fftw_execute (r->forward);
       for (size_t k = 0; k < nh; k++)
         r->input[i][k][0] = r->spec[k][0], r->input[i][k][1] = r->spec[k][1];
     }
 
-  /* The rigid reference: no passive stiffness, no load, its own equilibrium,
-     quasi-static, so theta_rigid(tau) = sum_i b_i u_i(tau) / k. */
-  aj_params rigid = *p;
+  r->ready = 1;
+  r->rigid_ready = 0;
+  return AJ_OK;
+}
+
+/* The rigid reference: no passive stiffness, no load, its own equilibrium,
+   quasi-static, so theta_rigid(tau) = sum_i b_i u_i(tau) / k. */
+static double
+rigid_p2p (aj_response *r)
+{
+  if (r->rigid_ready)
+    return r->p_rigid_eff;
+  aj_params rigid = r->p;
   aj_linear rl;
   rigid.eta_p = rigid.gamma = 0;
   r->p_rigid_eff = 0;
   if (aj_linear_at (&rigid, &rl) == AJ_OK && (rl.b[0] != 0 || rl.b[1] != 0))
     {
-      for (size_t j = 0; j < n; j++)
+      /* signal is scratch between calls */
+      for (size_t j = 0; j < r->n; j++)
         r->signal[j] = (rl.b[AJ_FL] * r->u[AJ_FL][j] + rl.b[AJ_EXT] * r->u[AJ_EXT][j]) / rl.k;
-      r->p_rigid_eff = p2p_sampled (r->signal, n);
+      r->p_rigid_eff = p2p_sampled (r->signal, r->n);
     }
-  r->ready = 1;
-  return AJ_OK;
+  r->rigid_ready = 1;
+  return r->p_rigid_eff;
 }
 
 const aj_linear *
@@ -198,9 +211,9 @@ aj_response_input (const aj_response *r, int input, size_t nharm,
 }
 
 double
-aj_response_rigid_p2p (const aj_response *r)
+aj_response_rigid_p2p (aj_response *r)
 {
-  return r->p_rigid_eff * r->scale;
+  return r->ready ? rigid_p2p (r) * r->scale : NAN;
 }
 
 int
@@ -233,9 +246,9 @@ aj_response_eval (aj_response *r, double freq, size_t nharm, aj_harmonic h[],
   pt->mean = r->spec[0][0] / (double) n * r->scale;
 
   fftw_execute (r->backward);   /* destroys spec; theta_j = signal_j / n */
-  double p2p_eff = p2p_sampled (r->signal, n) / (double) n;
+  double p2p_eff = p2p_sampled (r->signal, n) / (double) n, rigid = rigid_p2p (r);
   pt->p2p = p2p_eff * r->scale;
-  pt->rho_db = r->p_rigid_eff > 0 ? 20 * log10 (p2p_eff / r->p_rigid_eff) : NAN;
+  pt->rho_db = rigid > 0 ? 20 * log10 (p2p_eff / rigid) : NAN;
   pt->regime = aj_regime (pt->rho_db, r->p.pass_db, r->p.stop_db);
   return AJ_OK;
 }

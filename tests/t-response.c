@@ -29,8 +29,9 @@ main (void)
   aj_harmonic h[9], u[9];
   aj_response_point pt;
   aj_summary s;
-  plan (43);
+  plan (44);
   aj_response *r = aj_response_alloc (N);
+  ok (isnan (aj_response_rigid_p2p (r)), "P_rigid before any set-up: NaN");
   ok (r != NULL, "workspace allocated");
 
   /* Asymmetric: u_ext is a half-wave rectified sine a max(s, 0). */
