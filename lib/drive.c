@@ -8,7 +8,7 @@
 double
 aj_clip (double y)
 {
-  return y < 0 ? 0 : y > 1 ? 1 : y;
+  return aj__clip (y);
 }
 
 /* Drive part of the activations, per unit amplitude, as a function of

@@ -10,4 +10,11 @@ void aj__drive_at_phase (const aj_params *p, double amplitude, double tau,
 void aj__drive_at_sine (const aj_params *p, double amplitude, double s, double A[2]);
 /* dA_i/dt at time t (before clipping). */
 void aj__drive_rate (const aj_params *p, double t, double dA[2]);
+/* aj_clip, inlined where it runs per sample or per right-hand side (the
+   exported one is called through the PLT inside the library). */
+static inline double
+aj__clip (double y)
+{
+  return y < 0 ? 0 : y > 1 ? 1 : y;
+}
 #endif

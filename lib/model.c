@@ -80,7 +80,7 @@ clipped (const aj_params *p, double t, double u[2], double slope[2])
   aj_drive_activation (p, t, A);
   for (int i = 0; i < 2; i++)
     {
-      u[i] = aj_clip (A[i]);
+      u[i] = aj__clip (A[i]);
       if (slope)
         slope[i] = A[i] > 0 && A[i] < 1;
     }
