@@ -77,7 +77,9 @@ static void
 clipped (const aj_params *p, double t, double u[2], double slope[2])
 {
   double A[2];
-  aj_drive_activation (p, t, A);
+  /* aj_drive_activation's body: inside the library an exported function
+     is called through the PLT, and this runs per right-hand side */
+  aj__drive_at_phase (p, p->amplitude, AJ_TWO_PI * p->freq * t + p->phase, A);
   for (int i = 0; i < 2; i++)
     {
       u[i] = aj__clip (A[i]);
@@ -107,7 +109,7 @@ aj_model_jacobian (double t, const double y[], double *dfdy, double dfdt[],
   double u[2], slope[2], dA[2];
   aj_torque tq;
   clipped (p, t, u, slope);
-  aj_model_torque (p, y[0], y[1], u, &tq);
+  torque (p, y[0], y[1], u, &tq, 1);
   aj__drive_rate (p, t, dA);
   dfdy[0] = 0;
   dfdy[1] = 1;
