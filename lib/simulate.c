@@ -244,6 +244,8 @@ engine_alloc (aj_sim *s, struct engine *e, aj_stepper kind)
 {
   const gsl_odeiv2_step_type *type = stepper_type (kind);
   e->kind = kind;
+  /* The driver's own first step is never used: aj_sim_run steps with s->h,
+     set by each reset. */
   e->driver = gsl_odeiv2_driver_alloc_y_new (&s->sys, type, 1e-3, s->o.atol, s->o.rtol);
   /* The multistep methods carry history, so exact values inside a step come
      from a one-step method: the A-stable rk4imp for BDF, else the same type. */
@@ -259,7 +261,7 @@ engine_alloc (aj_sim *s, struct engine *e, aj_stepper kind)
    stepper's steps are bound by stability to about 1 / max|pole| however
    slow the drive, so past AJ_STIFF_CYCLES of the fastest linear rate per
    drive period the implicit one, whose steps follow the motion, is
-   cheaper (measured crossover in doc/bench.txt). */
+   cheaper (timed crossover near 4000 at the defaults: README, Performance). */
 #define AJ_STIFF_CYCLES 5000
 static void
 choose_engine (aj_sim *s)
