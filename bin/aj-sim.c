@@ -98,7 +98,7 @@ main (int argc, char **argv)
       /* The linear rates, as aj-sweep and aj-map pass them: a fast
          transient left to die first, omega offsets weighed by max|pole|. */
       if (aj_linear_at (p, &lin) == AJ_OK)
-        so.decay = fmax (0, aj_linear_decay (&lin)), so.fastest = aj_linear_fastest (&lin);
+        aj_steady_options_linear (&so, &lin);
       if ((ws = aj_steady_ws_alloc (so.samples)) == NULL)
         aj_cli_die (&cli, GSL_ENOMEM, "allocating");
       if ((status = aj_steady_state (sim, ws, &so, &st)))

@@ -119,6 +119,8 @@ main (int argc, char **argv)
   if (status)
     aj_cli_die (&cli, status, "linearising");
   double theta_star = aj_response_linear (r)->theta_star;
+  /* the linear rates, for the steady-state search (the same at every f) */
+  aj_steady_options_linear (&so, aj_response_linear (r));
 
   aj_cli_header (&cli);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
@@ -144,9 +146,6 @@ main (int argc, char **argv)
       aj_cli_progress (&cli, (size_t) i, (size_t) points);
       p.freq = f;
       so.freq = f;
-      /* the slowest linear decay rate, for the steady-state search */
-      so.decay = aj_linear_decay (aj_response_linear (r));
-      so.fastest = aj_linear_fastest (aj_response_linear (r));
       status = aj_response_eval (r, f, so.nharm, lin_h, &lp);
       /* Start on the linear orbit: only the nonlinear transient is left. */
       if (!status)

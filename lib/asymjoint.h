@@ -500,6 +500,8 @@ typedef struct
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */
 void aj_steady_options_default (aj_steady_options *o, const aj_params *p);
+/* decay and fastest from the linearisation LIN (what the tools pass). */
+void aj_steady_options_linear (aj_steady_options *o, const aj_linear *lin);
 
 typedef struct
 {

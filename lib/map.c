@@ -251,8 +251,7 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
       double y0[AJ_DIM];
       so.freq = p->freq, so.phase = p->phase, so.reference = p->theta_rest;
       so.floquet = so.floquet || want_floquet;
-      so.decay = aj_linear_decay (aj_response_linear (w->resp));
-      so.fastest = aj_linear_fastest (aj_response_linear (w->resp));
+      aj_steady_options_linear (&so, aj_response_linear (w->resp));
       /* Start on the linear orbit: only the nonlinear transient is left. */
       if ((status = aj_response_orbit_start (w->resp, p->freq, y0)))
         return status;

@@ -127,7 +127,7 @@ counted_jac (double t, const double x[], double *dfdy, double dfdt[], void *data
 /* y' and y'' = (df/dy) y' + df/dt at (t, y), for the Hermite interpolant;
    y' is taken as given when KNOWN_DY (a stepper's exact dydt_out). */
 static int
-derivatives_known (aj_sim *s, double t, const double y[], double dy[], double ddy[], int known_dy)
+derivatives (aj_sim *s, double t, const double y[], double dy[], double ddy[], int known_dy)
 {
   double jac[AJ_DIM * AJ_DIM], dfdt[AJ_DIM];
   int status = known_dy ? GSL_SUCCESS : counted_rhs (t, y, dy, s);
@@ -142,12 +142,6 @@ derivatives_known (aj_sim *s, double t, const double y[], double dy[], double dd
         ddy[i] += jac[i * AJ_DIM + j] * dy[j];
     }
   return GSL_SUCCESS;
-}
-
-static int
-derivatives (aj_sim *s, double t, const double y[], double dy[], double ddy[])
-{
-  return derivatives_known (s, t, y, dy, ddy, 0);
 }
 
 /* The drive phases where sigma(A_i) has a kink: A_i = alpha + beta sin tau
@@ -366,7 +360,7 @@ aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM])
   s->t = s->t_reset = t0;
   s->y[0] = y0[0] - s->offset, s->y[1] = y0[1];
   s->h = s->o.h0 > 0 ? s->o.h0 : isfinite (s->hmax) ? s->hmax / 100 : 1e-3;
-  if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy)) != GSL_SUCCESS)
+  if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy, 0)) != GSL_SUCCESS)
     AJ_FAIL (status);
   s->have_derivs = 1;
   return AJ_OK;
@@ -437,14 +431,12 @@ state_hermite (const aj_sim_segment *seg, double t, double y[AJ_DIM])
 int
 aj__sim_value (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM])
 {
-  /* The model's step cap keeps the cubic within rtol; for another system
-     only an exact step is known to be. */
-  if (aj_stepper_is_implicit (s->e->kind) && !s->is_model)
-    return aj_sim_segment_exact (s, seg, t, y);
-  if (aj_stepper_is_implicit (s->e->kind))
-    state_hermite (seg, t, y);
-  else
+  if (!aj_stepper_is_implicit (s->e->kind))
     aj_sim_segment_eval (seg, t, y);
+  else if (s->is_model)
+    state_hermite (seg, t, y);  /* the model's step cap keeps it within rtol/16 */
+  else
+    return aj_sim_segment_exact (s, seg, t, y);   /* no cap known: an exact step */
   return AJ_OK;
 }
 
@@ -479,7 +471,7 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
   double kink = next_kink (s, s->t);
   if (obs != NULL && !s->have_derivs)
     {
-      int status = derivatives (s, s->t, s->y, s->dy, s->ddy);
+      int status = derivatives (s, s->t, s->y, s->dy, s->ddy, 0);
       if (status != GSL_SUCCESS)
         AJ_FAIL (status);
       s->have_derivs = 1;
@@ -517,7 +509,7 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
                       && s->e->kind != AJ_STEPPER_MSBDF;
           if (known)
             memcpy (s->dy, d->e->dydt_out, sizeof s->dy);
-          if ((status = derivatives_known (s, s->t, s->y, s->dy, s->ddy, known)) != GSL_SUCCESS)
+          if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy, known)) != GSL_SUCCESS)
             AJ_FAIL (status);
           s->have_derivs = 1;
           seg.t1 = s->t;

@@ -33,6 +33,15 @@ aj_steady_options_default (aj_steady_options *o, const aj_params *p)
                              .fastest = 0 };
 }
 
+void
+aj_steady_options_linear (aj_steady_options *o, const aj_linear *lin)
+{
+  /* c > 0 for the model (unit passive damping), so decay > 0: the clamp
+     only keeps a foreign linearisation valid */
+  o->decay = fmax (0, aj_linear_decay (lin));
+  o->fastest = aj_linear_fastest (lin);
+}
+
 aj_steady_ws *
 aj_steady_ws_alloc (size_t samples)
 {

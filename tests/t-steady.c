@@ -59,8 +59,7 @@ steady_at (const aj_params *p, aj_stepper st, double rtol, aj_steady *out, aj_st
   if (aj_response_setup (resp, p) || aj_response_orbit_start (resp, p->freq, y0))
     return -1;
   aj_steady_options_default (&o, p);
-  o.decay = aj_linear_decay (aj_response_linear (resp));
-  o.fastest = aj_linear_fastest (aj_response_linear (resp));
+  aj_steady_options_linear (&o, aj_response_linear (resp));
   aj_sim *s = aj_sim_alloc (p, &so);
   aj_sim_reset (s, 0, y0);
   int status = aj_steady_state (s, ws, &o, out);
