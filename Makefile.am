@@ -20,7 +20,7 @@ pkgconfig_DATA = asymjoint.pc
 
 # ------------------------------------------------------------------ tools
 noinst_LIBRARIES = bin/libcli.a
-bin_libcli_a_SOURCES = bin/cli.c bin/cli.h
+bin_libcli_a_SOURCES = bin/cli.c bin/cli.h bin/record.c
 bin_PROGRAMS = bin/aj-linear bin/aj-bode bin/aj-sweep bin/aj-sim bin/aj-relax bin/aj-map \
 	bin/aj-dimless
 LDADD = bin/libcli.a lib/libasymjoint.la $(GSL_LIBS) -lm
@@ -108,7 +108,7 @@ fuzz-smoke: $(fuzz_targets)
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
-	tests/cli-resume.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
+	tests/cli-resume.sh tests/cli-output.sh tests/cli-kill.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
 	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)

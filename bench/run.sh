@@ -73,7 +73,7 @@ done
 # Threads: the same map on one and on two threads.
 for t in 1 2; do
   t0=$(now)
-  "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" --threads $t -o /dev/null
+  "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" --threads $t -o "$tmp/threads.dat"
   t1=$(now)
   echo "$t $(echo "$t1 - $t0" | bc)"
 done | awk '{ w[$1] = $2 } END { printf "# threads: fig3b on 1 thread %.2f s, on 2 threads %.2f s: speed-up %.2fx\n", w[1], w[2], w[1] / w[2] }'
@@ -81,6 +81,6 @@ done | awk '{ w[$1] = $2 } END { printf "# threads: fig3b on 1 thread %.2f s, on
 # Memory: a 1000 x 1000 map (linear metric, so it finishes in a minute).
 if [ -x /usr/bin/time ]; then
   /usr/bin/time -f "%M" -o "$tmp/rss" "${bin}aj-map" --quiet --x eta_a:1:1e4:1000 \
-    --y eta_p:1e-2:1e3:1000 --metric lin_p2p -o /dev/null
+    --y eta_p:1e-2:1e3:1000 --metric lin_p2p -o "$tmp/memory.dat"
   echo "# peak memory of a 1000 x 1000 aj-map: $(awk '{ printf "%.1f MB", $1 / 1024 }' "$tmp/rss")"
 fi

@@ -62,7 +62,9 @@ usage (int status)
           "                       the paper's definition) or the flexor's alone (the\n"
           "                       one that makes the model's torque the SI torque)\n"
           "      --opts           print the groups as options of the other tools\n"
-          "  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
+          "  -o, --output FILE    write to FILE (replaced only when the run succeeds;\n"
+"                       a device or FIFO is written in place, a symlink\n"
+"                       followed)\n"
           "      --help           this help\n"
           "      --version        version\n"
           "Exit status: 0 ok, 2 usage or bad value.\n");

@@ -148,7 +148,7 @@ write_row (size_t iy, const double x[], double y, const double values[],
     {
       if (status[ix])
         {
-          fprintf (stderr, "%s: %s = %g, %s = %g: %s\n", cli.prog, aj_axis_names[m->x.param],
+          aj_cli_warn (&cli, "%s = %g, %s = %g: %s", aj_axis_names[m->x.param],
                    x[ix], aj_axis_names[m->y.param], y, aj_strerror (status[ix]));
           rs->failed = status[ix];
         }

@@ -56,10 +56,7 @@ main (int argc, char **argv)
   aj_relax_result res;
   int status = aj_relax_run (sim, &cli.p, &ro, &res);
   if (status == AJ_ENORELAX)
-    {
-      fprintf (stderr, "%s: never relaxed within --max-time %g\n", cli.prog, ro.max_time);
-      exit (AJ_EXIT_FAIL);
-    }
+    aj_cli_error (&cli, AJ_EXIT_FAIL, 0, "never relaxed within --max-time %g", ro.max_time);
   if (status)
     aj_cli_die (&cli, status, "relaxing");
   aj_sim_free (sim);

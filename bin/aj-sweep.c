@@ -160,7 +160,7 @@ main (int argc, char **argv)
         status = AJ_EUNSTABLE;
       if (status)
         {
-          fprintf (stderr, "%s: f = %g: %s\n", cli.prog, f, aj_strerror (status));
+          aj_cli_warn (&cli, "f = %g: %s", f, aj_strerror (status));
           failed = 1;
           for (int k = 0; k < NCOLS; k++)
             row[k] = NAN;

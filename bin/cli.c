@@ -5,11 +5,8 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <signal.h>
 #include <string.h>
-#include <fcntl.h>
 #include <unistd.h>
-#include <sys/stat.h>
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
@@ -60,29 +57,40 @@ void
 aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
 {
   va_list ap;
+  aj_cli_progress_end (cli);
   fprintf (stderr, "%s: ", cli->prog);
   va_start (ap, fmt);
   vfprintf (stderr, fmt, ap);
   va_end (ap);
   fprintf (stderr, "; try '%s --help'\n", cli->prog);
-  if (cli->tmp_path)
-    remove (cli->tmp_path);
+  aj_cli_cleanup (cli);
   aj_cli_exit (AJ_EXIT_USAGE);
+}
+
+void
+aj_cli_error (struct aj_cli *cli, int status, int errnum, const char *fmt, ...)
+{
+  va_list ap;
+  aj_cli_progress_end (cli);
+  fprintf (stderr, "%s: ", cli->prog);
+  va_start (ap, fmt);
+  vfprintf (stderr, fmt, ap);
+  va_end (ap);
+  if (errnum)
+    fprintf (stderr, ": %s", strerror (errnum));
+  fputc ('\n', stderr);
+  if (status)
+    {
+      aj_cli_cleanup (cli);
+      aj_cli_exit (status);
+    }
 }
 
 void
 aj_cli_die (struct aj_cli *cli, int status, const char *what)
 {
-  fprintf (stderr, "%s: %s: %s\n", cli->prog, what, aj_strerror (status));
-  if (cli->tmp_path)
-    remove (cli->tmp_path);
-  if (cli->keep_part)
-    {
-      if (cli->out)
-        fflush (cli->out);
-      fprintf (stderr, "%s: the finished rows stay in %s\n", cli->prog, cli->part_path);
-    }
-  aj_cli_exit (AJ_EXIT_FAIL);
+  aj_cli_error (cli, AJ_EXIT_FAIL, 0, "%s: %s", what, aj_strerror (status));
+  abort ();                     /* not reached: aj_cli_error exits */
 }
 
 void
@@ -210,6 +218,8 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
     case AJ_OPT_VERSION:
       aj_cli_version (cli);
     case 'o':
+      if (*arg == '\0')
+        aj_cli_usage_error (cli, "-o needs a file name (it was given '')");
       cli->out_path = arg;
       return 1;
     case AJ_OPT_CSV:
@@ -375,36 +385,8 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
          resumed; with -o the rows go to FILE.part (aj_cli_begin_records). */
       if ((cli->out = open_memstream (&cli->head, &cli->head_len)) == NULL)
         aj_cli_die (cli, GSL_ENOMEM, "allocating");
-      if (cli->out_path)
-        {
-          size_t len = strlen (cli->out_path) + 6;
-          if ((cli->part_path = malloc (len)) == NULL)
-            aj_cli_die (cli, GSL_ENOMEM, "allocating");
-          snprintf (cli->part_path, len, "%s.part", cli->out_path);
-        }
     }
-  else if (cli->out_path)
-    {
-      /* Write beside the target and rename at the end, so a failed run never
-         leaves a half-written file under that name. */
-      size_t len = strlen (cli->out_path) + 16;
-      cli->tmp_path = malloc (len);
-      if (cli->tmp_path == NULL)
-        aj_cli_die (cli, GSL_ENOMEM, "allocating");
-      snprintf (cli->tmp_path, len, "%s.tmpXXXXXX", cli->out_path);
-      int fd = mkstemp (cli->tmp_path);
-      mode_t mask = umask (0);
-      umask (mask);
-      if (fd < 0 || fchmod (fd, 0666 & ~mask) != 0
-          || (cli->out = fdopen (fd, "w")) == NULL)
-        {
-          fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->out_path,
-                   strerror (errno));
-          free (cli->tmp_path);
-          cli->tmp_path = NULL;
-          exit (AJ_EXIT_FAIL);
-        }
-    }
+  aj_cli_open_output (cli);
 }
 
 double
@@ -417,182 +399,6 @@ double
 aj_cli_seconds (const struct aj_cli *cli, double t)
 {
   return isnan (cli->tau) ? t : t * cli->tau;
-}
-
-static volatile sig_atomic_t stop_signal;
-
-static void
-on_signal (int sig)
-{
-  stop_signal = sig;
-}
-
-/* Read FILE.part for --resume without holding it (a 10^6-point map's is
-   tens of MB): its first HEAD_LEN bytes into HEAD_SEEN, then the offset just
-   past the last complete record (LINES newlines each) and their count;
-   their text too when TEXT is not NULL.  0, or -1 with errno. */
-static int
-scan_part (FILE *f, size_t head_len, char *head_seen, size_t *seen_len, size_t lines,
-           size_t *keep, size_t *records, FILE *text)
-{
-  char buf[65536];
-  size_t n, pos = 0, nl = 0;
-  *seen_len = fread (head_seen, 1, head_len, f);
-  *keep = pos = *seen_len, *records = 0;
-  if (*seen_len < head_len)
-    return ferror (f) ? -1 : 0;
-  while ((n = fread (buf, 1, sizeof buf, f)) > 0)
-    {
-      size_t from = 0;
-      for (size_t i = 0; i < n; i++)
-        if (buf[i] == '\n' && ++nl % lines == 0)
-          {
-            if (text)
-              fwrite (buf + from, 1, i + 1 - from, text);
-            from = i + 1;
-            *keep = pos + i + 1, ++*records;
-          }
-      pos += n;
-    }
-  return ferror (f) ? -1 : 0;
-}
-
-/* The line where A and B first differ, in each. */
-static void
-first_difference (const char *a, size_t alen, const char *b, size_t blen,
-                  char *la, char *lb, size_t size)
-{
-  size_t i = 0, start = 0;
-  while (i < alen && i < blen && a[i] == b[i])
-    if (a[i++] == '\n')
-      start = i;
-  const char *text[2] = { a, b };
-  size_t len[2] = { alen, blen };
-  char *line[2] = { la, lb };
-  for (int k = 0; k < 2; k++)
-    {
-      size_t end = start;
-      while (end < len[k] && text[k][end] != '\n')
-        end++;
-      snprintf (line[k], size, "%.*s", (int) (end - start), text[k] + start);
-    }
-}
-
-void
-aj_cli_begin_records (struct aj_cli *cli, size_t lines, size_t record_bytes, int want_text)
-{
-  cli->records_done = 0;
-  if (fclose (cli->out) != 0)
-    aj_cli_die (cli, GSL_ENOMEM, "gathering the header");
-  cli->out = stdout;
-  if (cli->part_path)
-    {
-      FILE *old = cli->resume ? fopen (cli->part_path, "rb") : NULL;
-      if (old == NULL && cli->resume && errno != ENOENT)
-        {
-          fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
-          exit (AJ_EXIT_FAIL);
-        }
-      int fd;
-      if (old)
-        {
-          char *seen = malloc (cli->head_len + 1);
-          size_t seen_len, keep, text_len;
-          FILE *text = want_text ? open_memstream (&cli->resumed, &text_len) : NULL;
-          if (seen == NULL || (want_text && text == NULL))
-            aj_cli_die (cli, GSL_ENOMEM, "allocating");
-          if (scan_part (old, cli->head_len, seen, &seen_len, lines, &keep, &cli->records_done,
-                         text) != 0)
-            {
-              fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
-              exit (AJ_EXIT_FAIL);
-            }
-          fclose (old);
-          if (text && fclose (text) != 0)
-            aj_cli_die (cli, GSL_ENOMEM, "allocating");
-          if (seen_len < cli->head_len && memcmp (seen, cli->head, seen_len) == 0)
-            keep = 0, cli->records_done = 0;  /* killed before its header was out */
-          else if (seen_len < cli->head_len || memcmp (seen, cli->head, cli->head_len) != 0)
-            {
-              char mine[256], theirs[256];
-              first_difference (cli->head, cli->head_len, seen, seen_len, mine, theirs,
-                                sizeof mine);
-              free (seen);
-              aj_cli_usage_error (cli, "--resume: %s was written by a different run "
-                                  "(it has '%s' where this run has '%s'); refusing to mix them",
-                                  cli->part_path, theirs, mine);
-            }
-          free (seen);
-          /* Keep the complete records; drop a partial one left by a kill. */
-          if (truncate (cli->part_path, (off_t) keep) != 0
-              || (fd = open (cli->part_path, O_WRONLY | O_APPEND)) < 0)
-            {
-              fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
-              exit (AJ_EXIT_FAIL);
-            }
-          if (!cli->quiet)
-            fprintf (stderr, "%s: resuming %s after %zu complete rows\n", cli->prog,
-                     cli->part_path, cli->records_done);
-        }
-      else
-        {
-          /* An existing FILE.part holds an interrupted run's rows: never
-             overwrite them unasked. */
-          fd = open (cli->part_path, O_WRONLY | O_CREAT | O_EXCL, 0666);
-          if (fd < 0 && errno == EEXIST)
-            aj_cli_usage_error (cli, "%s exists (an interrupted run?): continue it "
-                                "with --resume, or remove it", cli->part_path);
-          if (fd < 0)
-            {
-              fprintf (stderr, "%s: %s: %s\n", cli->prog, cli->part_path, strerror (errno));
-              exit (AJ_EXIT_FAIL);
-            }
-        }
-      cli->keep_part = 1;
-      if ((cli->out = fdopen (fd, "a")) == NULL)
-        aj_cli_die (cli, GSL_ENOMEM, "opening the output");
-    }
-  /* One record per write(2): a record is never split in the file. */
-  cli->rowbuf = malloc (record_bytes + 4096);
-  if (cli->rowbuf == NULL)
-    aj_cli_die (cli, GSL_ENOMEM, "allocating");
-  setvbuf (cli->out, cli->rowbuf, _IOFBF, record_bytes + 4096);
-  if (cli->records_done == 0)
-    {
-      fwrite (cli->head, 1, cli->head_len, cli->out);
-      fflush (cli->out);
-    }
-  struct sigaction sa;
-  memset (&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sa.sa_flags = SA_RESETHAND;   /* a second signal kills at once */
-  sigemptyset (&sa.sa_mask);
-  sigaction (SIGINT, &sa, NULL);
-  sigaction (SIGTERM, &sa, NULL);
-  sigaction (SIGHUP, &sa, NULL);
-}
-
-int
-aj_cli_end_record (struct aj_cli *cli)
-{
-  if (fflush (cli->out) != 0 && !cli->write_errno)
-    cli->write_errno = errno;
-  return stop_signal;
-}
-
-void
-aj_cli_interrupted (struct aj_cli *cli, int sig)
-{
-  int bad = cli->out == stdout ? fflush (stdout) != 0 : fclose (cli->out) != 0;
-  if (cli->part_path)
-    fprintf (stderr, "%s: interrupted; the finished rows are in %s%s: run the same "
-             "command with --resume to continue\n", cli->prog, cli->part_path,
-             bad ? " (but writing it failed)" : "");
-  else
-    fprintf (stderr, "%s: interrupted\n", cli->prog);
-  signal (sig, SIG_DFL);
-  raise (sig);
-  exit (128 + sig);
 }
 
 void
@@ -646,8 +452,9 @@ aj_cli_help_records (FILE *out)
   fputs (
 "No lost rows (with -o FILE): rows go to FILE.part, each written whole and\n"
 "flushed as it finishes; FILE.part becomes FILE when the run is complete.\n"
-"SIGINT, SIGTERM or SIGHUP stop the run after the rows being written, and an\n"
-"existing FILE.part is never overwritten:\n"
+"SIGINT, SIGTERM or SIGHUP (unless ignored at start) stop the run after the\n"
+"rows being written; an existing FILE.part is never overwritten, and one\n"
+"locked by a running run on the same -o is refused (exit 2):\n"
 "      --resume         continue FILE.part from its first missing row, after\n"
 "                       checking that its header is this run's; without\n"
 "                       FILE.part, start from the beginning\n\n",
@@ -673,10 +480,34 @@ aj_cli_progress (struct aj_cli *cli, size_t done, size_t total)
   if (cli->quiet || !isatty (STDERR_FILENO))
     return;
   if (done < total)
-    fprintf (stderr, "\r%s: %zu/%zu", cli->prog, done, total);
+    {
+      fprintf (stderr, "\r%s: %zu/%zu", cli->prog, done, total);
+      cli->progress_shown = 1;
+    }
   else
-    fprintf (stderr, "\r%*s\r", (int) strlen (cli->prog) + 24, "");
+    aj_cli_progress_end (cli);
   fflush (stderr);
+}
+
+void
+aj_cli_progress_end (struct aj_cli *cli)
+{
+  if (!cli->progress_shown)
+    return;
+  fprintf (stderr, "\r%*s\r", (int) strlen (cli->prog) + 44, "");
+  cli->progress_shown = 0;
+}
+
+void
+aj_cli_warn (struct aj_cli *cli, const char *fmt, ...)
+{
+  va_list ap;
+  aj_cli_progress_end (cli);
+  fprintf (stderr, "%s: ", cli->prog);
+  va_start (ap, fmt);
+  vfprintf (stderr, fmt, ap);
+  va_end (ap);
+  fputc ('\n', stderr);
 }
 
 void
@@ -710,7 +541,9 @@ aj_cli_help_common (FILE *out)
 "      --pass-db DB     regime I when rho >= DB (-3)\n"
 "      --stop-db DB     regime III when rho <= DB (-20)\n"
 "Output:\n"
-"  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
+"  -o, --output FILE    write to FILE (replaced only when the run succeeds;\n"
+"                       a device or FIFO is written in place, a symlink\n"
+"                       followed)\n"
 "      --tau S          seconds per unit time (aj-dimless prints it): add\n"
 "                       frequencies in hertz and times in seconds, as last\n"
 "                       columns or keys ending _hz and _s (inputs stay\n"
@@ -807,47 +640,4 @@ void
 aj_cli_kv_text (struct aj_cli *cli, const char *key, const char *text)
 {
   fprintf (cli->out, "%s%c%s\n", key, cli->csv ? ',' : ' ', text);
-}
-
-int
-aj_cli_finish (struct aj_cli *cli)
-{
-  int bad = ferror (cli->out);
-  /* stdout is closed too when it carries our record buffer (as gnulib's
-     close_stdout does, which also catches a late write error). */
-  bad |= cli->out == stdout && !cli->rowbuf ? fflush (stdout) != 0 : fclose (cli->out) != 0;
-  free (cli->rowbuf);
-  cli->rowbuf = NULL;
-  if (cli->part_path)
-    {
-      /* Complete: FILE.part becomes FILE in one step. */
-      if (bad || rename (cli->part_path, cli->out_path) != 0)
-        {
-          bad = 1;
-          fprintf (stderr, "%s: the finished rows stay in %s\n", cli->prog, cli->part_path);
-        }
-      free (cli->part_path);
-      cli->part_path = NULL;
-    }
-  free (cli->head);
-  free (cli->resumed);
-  cli->head = cli->resumed = NULL;
-  if (cli->tmp_path)
-    {
-      if (bad || rename (cli->tmp_path, cli->out_path) != 0)
-        {
-          bad = 1;
-          remove (cli->tmp_path);
-        }
-      free (cli->tmp_path);
-      cli->tmp_path = NULL;
-    }
-  if (bad)
-    {
-      fprintf (stderr, "%s: writing %s: %s\n", cli->prog,
-               cli->out_path ? cli->out_path : "standard output",
-               strerror (cli->write_errno ? cli->write_errno : errno));
-      return AJ_EXIT_FAIL;
-    }
-  return AJ_EXIT_OK;
 }

@@ -6,6 +6,7 @@
 
 #include <getopt.h>
 #include <setjmp.h>
+#include <signal.h>
 #include <stdio.h>
 #include "asymjoint.h"
 
@@ -97,7 +98,11 @@ struct aj_cli
   aj_params p;               /* defaults, then what the options say */
   FILE *out;                 /* stdout, or the temporary behind -o */
   const char *out_path;      /* -o FILE, or NULL */
-  char *tmp_path;            /* written, then renamed to out_path at the end */
+  char *target;              /* -o FILE with its symlinks followed: what is replaced */
+  char *tmp_path;            /* written, then renamed to target at the end */
+  int direct;                /* -o names a device, FIFO or socket: written in place */
+  int out_fd;                /* its descriptor, until a record tool's rows begin */
+  int progress_shown;        /* a progress line is on the terminal */
   int csv, quiet, strict;
   double tau;                /* --tau, seconds per unit time; NaN: not given */
   double eta_eff;            /* NaN unless --eta-eff was given */
@@ -150,8 +155,13 @@ void aj_cli_help_steady (FILE *out);
 void aj_cli_help_relax (FILE *out);
 void aj_cli_help_records (FILE *out);
 /* Progress on stderr when it is a terminal and --quiet is not given:
-   "PROG: DONE/TOTAL", erased when DONE == TOTAL. */
+   "PROG: DONE/TOTAL", erased when DONE == TOTAL or by aj_cli_progress_end,
+   which every diagnostic calls first so that no message shares its line. */
 void aj_cli_progress (struct aj_cli *cli, size_t done, size_t total);
+void aj_cli_progress_end (struct aj_cli *cli);
+/* "PROG: MESSAGE" on stderr, a warning: the run goes on. */
+void aj_cli_warn (struct aj_cli *cli, const char *fmt, ...)
+  __attribute__ ((format (printf, 2, 3)));
 
 /* Strict numbers: the whole string, finite; exit 2 with one line otherwise. */
 double aj_cli_double (struct aj_cli *cli, const char *opt, const char *arg);
@@ -169,7 +179,12 @@ int aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
 extern jmp_buf *aj_cli_escape;
 void aj_cli_exit (int status) __attribute__ ((noreturn));
 
-/* "PROG: MESSAGE; try 'PROG --help'" on stderr, exit 2. */
+/* The one error exit, as coreutils' error(): "PROG: MESSAGE[: strerror
+   (ERRNUM)]" on stderr; unless STATUS is 0, remove what the run must not
+   leave (aj_cli_cleanup) and exit with STATUS. */
+void aj_cli_error (struct aj_cli *cli, int status, int errnum, const char *fmt, ...)
+  __attribute__ ((format (printf, 4, 5)));
+/* "PROG: MESSAGE; try 'PROG --help'" on stderr, cleanup, exit 2. */
 void aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
   __attribute__ ((format (printf, 2, 3), noreturn));
 /* "PROG: WHAT: <aj_strerror (status)>" on stderr, exit 1. */
@@ -198,14 +213,29 @@ void aj_cli_kv_text (struct aj_cli *cli, const char *key, const char *text);
 double aj_cli_hz (const struct aj_cli *cli, double f);
 double aj_cli_seconds (const struct aj_cli *cli, double t);
 
+/* Output (record.c).  Open -o's target (after the options, from
+   aj_cli_ready): a regular or missing FILE through a temporary (FILE.part
+   for record tools) renamed over it at the end; a device, FIFO or socket
+   written in place; a symlink followed.  A directory or '' is a usage
+   error, before any work. */
+void aj_cli_open_output (struct aj_cli *cli);
+/* Remove the temporary behind -o; say where a record tool's finished rows
+   are.  Every error exit calls it. */
+void aj_cli_cleanup (struct aj_cli *cli);
+/* The flag the stop signals set (their number; 0: none), for the library's
+   cancellation hooks. */
+const volatile sig_atomic_t *aj_cli_stop_flag (void);
+
 /* Record output, for tools that set cli->records before aj_cli_ready.
    Between aj_cli_ready and this call the tool writes its header (it is
    gathered in memory); this writes it, or with --resume checks it against
    FILE.part (a mismatch is a usage error) and keeps the complete records
    found there, LINES newlines each: cli->records_done of them, their text in
    cli->resumed if WANT_TEXT.  RECORD_BYTES bounds one record, so that each
-   is written whole.  SIGINT, SIGTERM and SIGHUP then stop the run at the
-   next record boundary (aj_cli_end_record). */
+   is written whole.  FILE.part is locked (fcntl) for the whole run: a second
+   run on the same -o is a usage error naming the holder's process.
+   SIGINT, SIGTERM and SIGHUP (those not ignored at start) then stop the run
+   at the next record boundary (aj_cli_end_record). */
 void aj_cli_begin_records (struct aj_cli *cli, size_t lines, size_t record_bytes,
                            int want_text);
 /* After each record: write it out; the signal number if one asked to stop,
@@ -215,8 +245,8 @@ int aj_cli_end_record (struct aj_cli *cli);
    and die of the signal. */
 void aj_cli_interrupted (struct aj_cli *cli, int sig) __attribute__ ((noreturn));
 
-/* Close the output (renaming -o's temporary into place) and return the exit
-   status: 0, or 1 after a write error. */
+/* Close the output (renaming -o's temporary or FILE.part into place) and
+   return the exit status: 0, or 1 after a write error. */
 int aj_cli_finish (struct aj_cli *cli);
 
 #endif

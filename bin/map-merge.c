@@ -18,23 +18,15 @@ typedef struct
   size_t nx, ny;          /* from the "# x =" and "# y =" lines */
 } shard;
 
-static void __attribute__ ((format (printf, 2, 3), noreturn))
-refuse (struct aj_cli *cli, const char *fmt, ...)
-{
-  va_list ap;
-  fprintf (stderr, "%s: --merge: ", cli->prog);
-  va_start (ap, fmt);
-  vfprintf (stderr, fmt, ap);
-  va_end (ap);
-  fputc ('\n', stderr);
-  exit (AJ_EXIT_USAGE);
-}
+#define refuse(cli, ...) aj_cli_error (cli, AJ_EXIT_USAGE, 0, "--merge: " __VA_ARGS__)
 
 static void __attribute__ ((noreturn))
 io_error (struct aj_cli *cli, const char *path)
 {
-  fprintf (stderr, "%s: %s: %s\n", cli->prog, path, errno ? strerror (errno) : "read error");
-  exit (AJ_EXIT_FAIL);
+  if (errno)
+    aj_cli_error (cli, AJ_EXIT_FAIL, errno, "%s", path);
+  aj_cli_error (cli, AJ_EXIT_FAIL, 0, "%s: read error", path);
+  abort ();                     /* not reached */
 }
 
 /* The N of an axis line "# x = NAME:MIN:MAX:N:SPACING". */
@@ -85,7 +77,8 @@ read_header (struct aj_cli *cli, shard *s)
 }
 
 /* Copy (OUT) or skip (OUT == NULL) one row: NX lines and the blank line
-   ending it; 0 when the shard has no more complete rows. */
+   ending it.  1: a row; 0: the end of the file; -1: anything else (a
+   partial row, a line that is no row). */
 static int
 next_row (struct aj_cli *cli, shard *s, FILE *out)
 {
@@ -98,11 +91,11 @@ next_row (struct aj_cli *cli, shard *s, FILE *out)
         {
           if (ferror (s->f))
             io_error (cli, s->path);
-          return 0;
+          return i == 0 ? 0 : -1;
         }
       int blank = len == 1 && line[0] == '\n';
       if (line[len - 1] != '\n' || blank != (i == s->nx) || line[0] == '#')
-        return 0;
+        return -1;
       if (out)
         fwrite (line, 1, (size_t) len, out);
     }
@@ -155,11 +148,15 @@ aj_map_merge (struct aj_cli *cli, int nfiles, char **files)
     {
       long pos = ftell (s[i].f);
       size_t want = shard_rows (s[i].ny, s[i].k, n), have = 0;
-      while (next_row (cli, &s[i], NULL))
+      int more;
+      while ((more = next_row (cli, &s[i], NULL)) > 0)
         have++;
-      if (have != want || getc (s[i].f) != EOF)
-        refuse (cli, "%s (shard %ld/%ld) has %zu complete rows of %zu%s", s[i].path, s[i].k, n,
-                have, want, have < want ? ": finish it with --resume" : "");
+      if (have < want)
+        refuse (cli, "%s (shard %ld/%ld) has %zu complete rows of %zu: finish it with --resume",
+                s[i].path, s[i].k, n, have, want);
+      if (have > want || more != 0)
+        refuse (cli, "%s (shard %ld/%ld) has %s after its last row (%zu rows)", s[i].path,
+                s[i].k, n, more ? "text that is no row" : "more rows", want);
       if (pos < 0 || fseek (s[i].f, pos, SEEK_SET) != 0)
         io_error (cli, s[i].path);
     }

@@ -20,7 +20,7 @@ ok $? "reference sweep"
 # row, deliver SIGNAL; sets $status to the tool's exit status.
 interrupt () {
   tool=$1 sig=$2 file=$3; shift 3
-  "$BIN/$tool" "$@" -o "$file" 2> "$TMP/err" &
+  $UNIGNORE "$BIN/$tool" "$@" -o "$file" 2> "$TMP/err" &
   pid=$!
   n=0
   # wait for the header and at least one row past it

@@ -34,3 +34,9 @@ close () {
 
 # key FILE NAME: the value of a "key value" line
 key () { awk -v k="$2" '$1 == k { print $2; exit }' "$1"; }
+
+# A command started with & by a script has SIGINT ignored (POSIX), and the
+# tools keep an ignored signal ignored: $UNIGNORE restores the default so
+# that a test can interrupt a background run with SIGINT (coreutils >= 9.1).
+UNIGNORE=
+if env --default-signal=INT true 2> /dev/null; then UNIGNORE="env --default-signal=INT"; fi
