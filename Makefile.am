@@ -10,7 +10,7 @@ include_HEADERS = lib/asymjoint.h
 lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
 	lib/status.c lib/params.c lib/dimensional.c lib/drive.c lib/model.c lib/equilibrium.c \
-	lib/linear.c lib/spectrum.c lib/response.c \
+	lib/linear.c lib/step.c lib/spectrum.c lib/response.c \
 	lib/sim.h lib/simulate.c lib/steady.c lib/relax.c lib/map.c
 lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
@@ -47,7 +47,7 @@ tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
-	tests/t-relax tests/t-map tests/t-shooting tests/t-dimless
+	tests/t-relax tests/t-map tests/t-shooting tests/t-dimless tests/t-step
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -58,6 +58,7 @@ tests_t_response_LDADD = $(TEST_LDADD)
 tests_t_simulate_LDADD = $(TEST_LDADD)
 tests_t_steady_LDADD = $(TEST_LDADD)
 tests_t_relax_LDADD = $(TEST_LDADD)
+tests_t_step_LDADD = $(TEST_LDADD)
 tests_t_map_LDADD = $(TEST_LDADD)
 tests_t_shooting_LDADD = $(TEST_LDADD)
 tests_t_dimless_LDADD = $(TEST_LDADD)
@@ -108,7 +109,7 @@ fuzz-smoke: $(fuzz_targets)
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
-	tests/cli-resume.sh tests/cli-output.sh tests/cli-kill.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
+	tests/cli-resume.sh tests/cli-output.sh tests/cli-kill.sh tests/cli-export.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
 	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)

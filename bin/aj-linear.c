@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
@@ -22,11 +23,71 @@ usage (int status)
           "print its summary as 'key value' lines: theta_star_deg k c b_fl b_ext\n"
           "pole1_re pole1_im pole2_re pole2_im wn zeta dc_gain bandwidth\n"
           "resonance_freq resonance_peak p_rigid_deg mag phase_deg lin_p2p_deg\n"
-          "rho_db regime regime_name.  wn is in rad per unit time; bandwidth and\n"
-          "resonance_freq in cycles per unit time; mag, phase_deg, lin_p2p_deg,\n"
-          "rho_db and regime are at --freq under the --drive.\n\n", cli.prog);
+          "rho_db regime regime_name fn mag_deg dc_gain_deg resonance_peak_deg\n"
+          "b_drive overshoot peak_time rise_time settling_time.  wn is in rad per\n"
+          "unit time, fn = wn / 2 pi, bandwidth and resonance_freq in cycles per\n"
+          "unit time; mag, dc_gain and resonance_peak in rad per unit activation\n"
+          "(the _deg keys in degrees); mag, phase_deg, lin_p2p_deg, rho_db and\n"
+          "regime are at --freq under the --drive; the step keys describe the\n"
+          "response to a step of any one input (overshoot in percent, times in\n"
+          "the model's unit).  The '# units:' header line names every key's unit.\n\n"
+          "Export (instead of the summary):\n"
+          "      --export octave|python|ss   the 2-state model about the operating\n"
+          "                       point, x = [theta - theta*; omega] (rad, rad per\n"
+          "                       unit time), inputs [u_fl; u_ext; drive], output\n"
+          "                       theta - theta* (rad): an Octave/MATLAB script\n"
+          "                       (control package), a python-control script, or\n"
+          "                       the plain matrices A, B, C, D\n\n", cli.prog);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
+}
+
+/* Every key's unit, for the '# units:' header line ("1": dimensionless;
+   t: the model's unit of time; torque in the model's unit; activation is
+   dimensionless). */
+static const char units[] =
+  "theta_star_deg=deg k=torque/rad c=torque*t/rad b_fl=torque b_ext=torque "
+  "pole1_re=1/t pole1_im=rad/t pole2_re=1/t pole2_im=rad/t wn=rad/t zeta=1 "
+  "dc_gain=rad bandwidth=cycles/t resonance_freq=cycles/t resonance_peak=rad "
+  "p_rigid_deg=deg mag=rad phase_deg=deg lin_p2p_deg=deg rho_db=dB regime=1 "
+  "regime_name=text fn=cycles/t mag_deg=deg dc_gain_deg=deg resonance_peak_deg=deg "
+  "b_drive=torque overshoot=percent peak_time=t rise_time=t settling_time=t "
+  "(gains per unit activation)";
+
+enum { OPT_EXPORT = AJ_CLI_TOOL };
+enum { EXPORT_NONE = -1, EXPORT_OCTAVE, EXPORT_PYTHON, EXPORT_SS };
+static const char *const export_names[] = { "octave", "python", "ss", NULL };
+
+/* The model x' = A x + B u, y = C x + D u about the operating point. */
+static void
+export_model (const aj_summary *s, int form)
+{
+  const aj_linear *l = &s->lin;
+  double J = l->inertia;
+  double A[2][2] = { { 0, 1 }, { -l->k / J, -l->c / J } };
+  double B[3] = { l->b[AJ_FL] / J, l->b[AJ_EXT] / J, s->b_drive / J };
+  FILE *o = cli.out;
+  const char *lb = form == EXPORT_PYTHON ? "np.array([[" : "[";
+  const char *sep = form == EXPORT_PYTHON ? "], [" : "; ";
+  const char *rb = form == EXPORT_PYTHON ? "]])" : "]";
+  const char *col = form == EXPORT_PYTHON ? ", " : " ";
+  const char *end = form == EXPORT_OCTAVE ? ";\n" : "\n";
+  if (form == EXPORT_PYTHON)
+    fputs ("import numpy as np\nimport control\n\n", o);
+  if (form == EXPORT_OCTAVE)
+    fputs ("pkg load control\n", o);
+  fprintf (o, "A = %s%.17g%s%.17g%s%.17g%s%.17g%s%s", lb, A[0][0], col, A[0][1], sep,
+           A[1][0], col, A[1][1], rb, end);
+  fprintf (o, "B = %s0%s0%s0%s%.17g%s%.17g%s%.17g%s%s", lb, col, col, sep, B[0], col, B[1],
+           col, B[2], rb, end);
+  fprintf (o, "C = %s1%s0%s%s", lb, col, rb, end);
+  fprintf (o, "D = %s0%s0%s0%s%s", lb, col, col, rb, end);
+  if (form == EXPORT_OCTAVE)
+    fputs ("sys = ss (A, B, C, D, 'inname', {'u_fl', 'u_ext', 'drive'}, "
+           "'outname', {'theta'});\n", o);
+  if (form == EXPORT_PYTHON)
+    fputs ("sys = control.ss(A, B, C, D, inputs=['u_fl', 'u_ext', 'drive'], "
+           "outputs=['theta'])\n", o);
 }
 
 static const char *const regime_names[] = { "undefined", "pass-through",
@@ -35,12 +96,20 @@ static const char *const regime_names[] = { "undefined", "pass-through",
 int
 main (int argc, char **argv)
 {
-  static const struct option longopts[] = { AJ_CLI_LONGOPTS, { NULL, 0, NULL, 0 } };
-  int c;
+  static const struct option longopts[] = {
+    AJ_CLI_LONGOPTS,
+    { "export", required_argument, NULL, OPT_EXPORT },
+    { NULL, 0, NULL, 0 }
+  };
+  int c, export = EXPORT_NONE;
   aj_cli_init (&cli, "aj-linear");
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    if (!aj_cli_common (&cli, c, optarg, argv, usage))
+    if (c == OPT_EXPORT)
+      export = aj_cli_choice (&cli, "--export", optarg, export_names);
+    else if (!aj_cli_common (&cli, c, optarg, argv, usage))
       usage (AJ_EXIT_USAGE);
+  if (export != EXPORT_NONE && cli.csv)
+    aj_cli_usage_error (&cli, "--export writes a script or matrices, not CSV");
   aj_cli_ready (&cli, argc, argv);
 
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
@@ -50,8 +119,42 @@ main (int argc, char **argv)
   int status = aj_summary_eval (r, &cli.p, &s);
   if (status)
     aj_cli_die (&cli, status, "linearising");
+  aj_step_info step;
+  if ((status = aj_linear_step_info (&s.lin, &step)))
+    aj_cli_die (&cli, status, "the step response");
+
+  if (export != EXPORT_NONE)
+    {
+      /* The header as the target language's comments. */
+      char *head = NULL;
+      size_t len = 0;
+      FILE *out = cli.out, *mem = open_memstream (&head, &len);
+      if (mem == NULL)
+        aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+      cli.out = mem;
+      aj_cli_header (&cli);
+      aj_cli_comment (&cli, "theta_star_deg", "%.17g", s.lin.theta_star * DEG);
+      fputs ("# states: x = [theta - theta_star (rad); omega (rad per unit time)]\n"
+             "# inputs: u = [u_fl; u_ext; drive] (activation; the drive's fundamental,\n"
+             "#   per unit amplitude: b_drive)\n# output: y = theta - theta_star (rad)\n", mem);
+      fclose (mem);
+      cli.out = out;
+      for (char *line = head; line && *line; )
+        {
+          char *nl = strchr (line, '\n');
+          size_t n = nl ? (size_t) (nl - line) : strlen (line);
+          fprintf (out, "%s%.*s\n", export == EXPORT_OCTAVE ? "%" : "#", (int) n - 1, line + 1);
+          line += n + (nl != NULL);
+        }
+      free (head);
+      export_model (&s, export);
+      aj_response_free (r);
+      return aj_cli_finish (&cli);
+    }
 
   aj_cli_header (&cli);
+  if (!cli.csv)
+    fprintf (cli.out, "# units: %s\n", units);
   aj_cli_columns (&cli, "key value");
   aj_cli_kv (&cli, "theta_star_deg", s.lin.theta_star * DEG);
   aj_cli_kv (&cli, "k", s.lin.k);
@@ -75,6 +178,15 @@ main (int argc, char **argv)
   aj_cli_kv (&cli, "rho_db", s.at.rho_db);
   aj_cli_kv (&cli, "regime", s.at.regime);
   aj_cli_kv_text (&cli, "regime_name", regime_names[s.at.regime]);
+  aj_cli_kv (&cli, "fn", s.lin.wn / (2 * M_PI));
+  aj_cli_kv (&cli, "mag_deg", s.at.mag * DEG);
+  aj_cli_kv (&cli, "dc_gain_deg", s.dc_gain * DEG);
+  aj_cli_kv (&cli, "resonance_peak_deg", s.resonance_peak * DEG);
+  aj_cli_kv (&cli, "b_drive", s.b_drive);
+  aj_cli_kv (&cli, "overshoot", step.overshoot);
+  aj_cli_kv (&cli, "peak_time", step.peak_time);
+  aj_cli_kv (&cli, "rise_time", step.rise_time);
+  aj_cli_kv (&cli, "settling_time", step.settling_time);
   if (!isnan (cli.tau))         /* the same, in SI units */
     {
       aj_cli_kv (&cli, "freq_hz", aj_cli_hz (&cli, cli.p.freq));

@@ -41,7 +41,12 @@ usage (int status)
           "                       evals (p2p); columns p2p_deg bias_deg amp1_deg\n"
           "                       phase1_deg thd ext_deg fl_deg nl_ratio relax\n"
           "                       lin_p2p_deg rho_db regime floquet periods evals\n"
-          "                       (periods, evals: the cost of the steady state)\n"
+          "                       (periods, evals: the cost of the steady state);\n"
+          "                       the linear summary (as aj-linear): wn zeta dc_gain\n"
+          "                       bandwidth resonance_freq resonance_peak overshoot\n"
+          "                       settling_time, columns wn zeta dc_gain_deg\n"
+          "                       bandwidth resonance_freq resonance_peak_deg\n"
+          "                       overshoot settling_time\n"
           "      --threads N      threads, 0 for all cores (0)\n"
           "      --start orbit|rest   start each steady state on the linear orbit\n"
           "                       (orbit) or at rest at theta* (rest)\n"
@@ -87,7 +92,8 @@ parse_metrics (const char *arg, aj_map_spec *m)
       if (k < 0)
         aj_cli_usage_error (&cli, "--metric: unknown metric '%s' (expected p2p bias amp1 "
                             "phase1 thd ext fl nl_ratio relax lin_p2p rho regime floquet "
-                            "periods evals)", tok);
+                            "periods evals wn zeta dc_gain bandwidth resonance_freq resonance_peak "
+                            "overshoot settling_time)", tok);
       for (size_t j = 0; j < m->nmetrics; j++)
         if (m->metrics[j] == (aj_metric) k)
           aj_cli_usage_error (&cli, "--metric: '%s' is listed twice", tok);

@@ -249,6 +249,22 @@ double aj_linear_decay (const aj_linear *lin);
 /* The fastest rate of free motion, max |pole|, 1/time. */
 double aj_linear_fastest (const aj_linear *lin);
 
+/* The linear step response (a unit step of one input at t = 0 from the
+   operating point), normalised by its final value b/k so that it holds for
+   every input: python-control's step_info conventions. */
+typedef struct
+{
+  double final;          /* final value per unit input gain b: 1/k */
+  double overshoot;      /* percent above the final value; 0 when monotonic */
+  double peak_time;      /* time of the first peak; NaN when monotonic */
+  double rise_time;      /* from 10 % to 90 % of the final value */
+  double settling_time;  /* last time outside +/- 2 % of the final value */
+} aj_step_info;
+
+/* The step characteristics of LIN in closed form (roots by Brent's
+   method on the exact response).  GSL_EDOM unless k, c, J > 0. */
+int aj_linear_step_info (const aj_linear *lin, aj_step_info *info);
+
 /* Filter regime from rho in dB: 1 (I) when rho >= pass_db, 3 (III) when
    rho <= stop_db, 2 (II) between, 0 when rho is not a number. */
 int aj_regime (double rho_db, double pass_db, double stop_db);
@@ -352,6 +368,12 @@ typedef struct
   double resonance_freq;   /* f of the magnitude peak when zeta < 1/sqrt 2, else NaN */
   double resonance_peak;   /* the magnitude there, else NaN */
   double p_rigid;          /* rad */
+  double b_drive;          /* the drive's effective input gain: the in-phase
+                              part of sum_i b_i U_i[1] / a (the clipped
+                              drive's fundamental), so that the drive's
+                              fundamental response is b_drive / D(j w) */
+  double b_drive_quad;     /* its quadrature part: 0 for every drive shape
+                              (their clipped fundamentals are in phase) */
   aj_response_point at;    /* the response at p->freq */
 } aj_summary;
 
@@ -589,7 +611,11 @@ typedef enum
   AJ_METRIC_P2P, AJ_METRIC_BIAS, AJ_METRIC_AMP1, AJ_METRIC_PHASE1, AJ_METRIC_THD,
   AJ_METRIC_EXT, AJ_METRIC_FL, AJ_METRIC_NL_RATIO, AJ_METRIC_RELAX,
   AJ_METRIC_LIN_P2P, AJ_METRIC_RHO, AJ_METRIC_REGIME, AJ_METRIC_FLOQUET,
-  AJ_METRIC_PERIODS, AJ_METRIC_EVALS, AJ_NMETRICS
+  AJ_METRIC_PERIODS, AJ_METRIC_EVALS,
+  AJ_METRIC_WN, AJ_METRIC_ZETA, AJ_METRIC_DC_GAIN, AJ_METRIC_BANDWIDTH,
+  AJ_METRIC_RESONANCE_FREQ, AJ_METRIC_RESONANCE_PEAK, AJ_METRIC_OVERSHOOT,
+  AJ_METRIC_SETTLING_TIME,     /* the linear summary (aj-linear's keys) */
+  AJ_NMETRICS
 } aj_metric;
 /* "p2p", "bias", "amp1", "phase1", "thd", "ext", "fl", "nl_ratio", "relax",
    "lin_p2p", "rho", "regime", "floquet", "periods", "evals", NULL; and the

@@ -11,10 +11,12 @@
 #include "internal.h"
 
 const char *const aj_metric_names[] = { "p2p", "bias", "amp1", "phase1", "thd", "ext",
-  "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", "floquet", "periods", "evals", NULL };
+  "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", "floquet", "periods", "evals", "wn", "zeta", "dc_gain",
+  "bandwidth", "resonance_freq", "resonance_peak", "overshoot", "settling_time", NULL };
 const char *const aj_metric_columns[] = { "p2p_deg", "bias_deg", "amp1_deg", "phase1_deg",
   "thd", "ext_deg", "fl_deg", "nl_ratio", "relax", "lin_p2p_deg", "rho_db", "regime",
-  "floquet", "periods", "evals", NULL };
+  "floquet", "periods", "evals", "wn", "zeta", "dc_gain_deg", "bandwidth", "resonance_freq",
+  "resonance_peak_deg", "overshoot", "settling_time", NULL };
 const char *const aj_axis_names[] = { "eta_a", "eta_fl", "eta_ext", "eta_eff", "eta_p",
   "mu_j", "mu_m", "gamma", "inertia", "lmin", "freq", "amplitude", NULL };
 enum { AXIS_ETA_EFF = 3 };
@@ -26,6 +28,7 @@ aj_metric_is_angle (aj_metric m)
     {
     case AJ_METRIC_P2P: case AJ_METRIC_BIAS: case AJ_METRIC_AMP1: case AJ_METRIC_PHASE1:
     case AJ_METRIC_EXT: case AJ_METRIC_FL: case AJ_METRIC_LIN_P2P:
+    case AJ_METRIC_DC_GAIN: case AJ_METRIC_RESONANCE_PEAK:
       return 1;
     default:
       return 0;
@@ -280,6 +283,23 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
       v[AJ_METRIC_EXT] = st.ext;
       v[AJ_METRIC_FL] = st.fl;
       v[AJ_METRIC_NL_RATIO] = st.p2p / v[AJ_METRIC_LIN_P2P];
+    }
+  if (wants (m, AJ_METRIC_WN, AJ_METRIC_SETTLING_TIME))
+    {
+      /* The operating point's linear summary (aj-linear's keys). */
+      aj_summary sm;
+      aj_step_info si;
+      if ((status = aj_summary_eval (w->resp, p, &sm))
+          || (status = aj_linear_step_info (&sm.lin, &si)))
+        return status;
+      v[AJ_METRIC_WN] = sm.lin.wn;
+      v[AJ_METRIC_ZETA] = sm.lin.zeta;
+      v[AJ_METRIC_DC_GAIN] = sm.dc_gain;
+      v[AJ_METRIC_BANDWIDTH] = sm.bandwidth;
+      v[AJ_METRIC_RESONANCE_FREQ] = sm.resonance_freq;
+      v[AJ_METRIC_RESONANCE_PEAK] = sm.resonance_peak;
+      v[AJ_METRIC_OVERSHOOT] = si.overshoot;
+      v[AJ_METRIC_SETTLING_TIME] = si.settling_time;
     }
   if (wants (m, AJ_METRIC_RELAX, AJ_METRIC_RELAX))
     {

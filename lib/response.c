@@ -272,6 +272,10 @@ aj_summary_eval (aj_response *r, const aj_params *p, aj_summary *s)
             lin->b[i] / r->a_eff));
   double bmag = gsl_complex_abs (b);
   s->dc_gain = bmag / k;
+  /* X_1 of a sin (tau) input is -i a (x = Re sum X_n e^{i n tau}): the
+     in-phase gain is -Im B, the cos (quadrature) part Re B. */
+  s->b_drive = -GSL_IMAG (b);
+  s->b_drive_quad = GSL_REAL (b);
 
   /* Half power: |D|^2 = 2 k^2, a quadratic in W = w^2 with one positive root;
      the form is chosen to avoid cancellation. */

@@ -59,6 +59,7 @@ TABLE='
 --fmax -1
 --points 1.5
 --input both
+--export matlab
 --periods 0
 --samples-per-period 0
 --theta0 nan
