@@ -122,10 +122,15 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 	export top_srcdir top_builddir GNUPLOT GROFF SANITIZED;
 
 # ----------------------------------------------------------------- examples
-dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/paper/style.gp \
-	examples/paper/fig2.gp examples/paper/fig3.gp examples/paper/fig4.gp
-dist_noinst_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh examples/paper/render.sh examples/paper/claims.sh \
-	bench/run.sh
+# Installed under $(docdir)/examples, where the man pages point.
+exampledir = $(docdir)/examples
+dist_example_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/minimal.c
+dist_example_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh
+examplepaperdir = $(docdir)/examples/paper
+dist_examplepaper_DATA = examples/paper/style.gp examples/paper/fig2.gp examples/paper/fig3.gp \
+	examples/paper/fig4.gp
+dist_examplepaper_SCRIPTS = examples/paper/render.sh examples/paper/claims.sh
+dist_noinst_SCRIPTS = bench/run.sh
 EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md $(EXTRA_DIST_FUZZ)
 
 # The installed library, headers and pkg-config file, used as a user would.
@@ -136,6 +141,17 @@ installcheck-local:
 	  `PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(PKG_CONFIG) --cflags --libs asymjoint` -lm
 	LD_LIBRARY_PATH='$(DESTDIR)$(libdir)' ./installcheck.tmp/minimal > installcheck.tmp/out
 	grep -q '^k 2002$$' installcheck.tmp/out
+	@# the example of libasymjoint(3), as a reader copies it out of the page
+	sed -n '/^\.SH EXAMPLES/,/^\.SH/{/^\.EX/,/^\.EE/p}' '$(DESTDIR)$(man3dir)/libasymjoint.3' \
+	  | sed '/^\.E[XE]/d; s/\\e/\\/g; s/\\-/-/g' > installcheck.tmp/example.c
+	PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(CC) -std=c11 -Wall -Wextra -Werror \
+	  -o installcheck.tmp/example installcheck.tmp/example.c \
+	  `PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(PKG_CONFIG) --cflags --libs asymjoint` -lm
+	LD_LIBRARY_PATH='$(DESTDIR)$(libdir)' ./installcheck.tmp/example | grep -q '^k .* regime [0-3]$$'
+	@# the examples the man pages name, installed where they say
+	for f in bode.gp sweep.gp sweep.sh joints.sh slurm-map.sh minimal.c paper/claims.sh paper/fig4.gp; do \
+	  test -f '$(DESTDIR)$(docdir)/examples/'$$f || { echo "not installed: examples/$$f"; exit 1; }; \
+	done
 	'$(DESTDIR)$(bindir)/aj-bode' --version > /dev/null
 	rm -rf installcheck.tmp
 

@@ -28,4 +28,18 @@ for tool in aj-linear aj-bode aj-sim aj-sweep aj-relax aj-map aj-dimless; do
   [ -z "$extra" ]
   ok $? "$tool.1 documents only options the tool has${extra:+ (extra: $extra)}"
 done
+
+# Every function and array the library exports is documented in
+# libasymjoint(3).
+so=$(ls "$top_builddir"/lib/.libs/libasymjoint.so 2> /dev/null | head -n 1)
+if [ -n "$so" ] && command -v nm > /dev/null; then
+  missing=""
+  for sym in $(nm -D --defined-only "$so" | awk '$2 ~ /^[TDRB]$/ && $3 ~ /^aj_/ { print $3 }'); do
+    grep -q "$sym" "$top_srcdir/man/libasymjoint.3" || missing="$missing $sym"
+  done
+  [ -z "$missing" ]
+  ok $? "libasymjoint.3 documents every exported symbol${missing:+ (missing:$missing)}"
+else
+  skip "libasymjoint.3 documents every exported symbol" "no shared library or nm"
+fi
 done_testing
