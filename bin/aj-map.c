@@ -346,6 +346,7 @@ main (int argc, char **argv)
                         m.x.n * (20 * (2 + m.nmetrics + si_columns) + 1) + 1, 0);
   m.row_first += cli.records_done * m.row_step;   /* --resume: the rows left */
   row_state rs = { &m, 0, 0, 0, aj_map_rows (&m) };
+  cli.progress_unit = m.x.n;     /* progress in points, a row at a time */
 #ifdef HAVE_MPI
   status = ranks > 1 ? aj_map_mpi_manage (&m, &cli.p, write_row, &rs)
                      : aj_map_run (&m, &cli.p, write_row, &rs);

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_errno.h>
@@ -49,6 +50,7 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
   cli->method = defaults.method;
   cli->accuracy = 1e-4 / AJ_CLI_DEG;
   cli->tau = NAN;
+  cli->progress_unit = 1;
   gsl_set_error_handler_off ();
   opterr = 0;                   /* we word getopt's errors ourselves */
 }
@@ -474,18 +476,49 @@ aj_cli_help_relax (FILE *out)
          out);
 }
 
+/* Seconds since an arbitrary start, monotonic. */
+static double
+now (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_MONOTONIC, &ts);
+  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
+}
+
 void
 aj_cli_progress (struct aj_cli *cli, size_t done, size_t total)
 {
   if (cli->quiet || !isatty (STDERR_FILENO))
     return;
-  if (done < total)
+  if (done >= total)
     {
-      fprintf (stderr, "\r%s: %zu/%zu", cli->prog, done, total);
-      cli->progress_shown = 1;
+      aj_cli_progress_end (cli);
+      fflush (stderr);
+      return;
     }
-  else
-    aj_cli_progress_end (cli);
+  double t = now ();
+  if (!cli->progress_shown && cli->progress_start == 0)
+    cli->progress_start = t, cli->progress_first = done;
+  /* Rate and time left from the work done in this run (a resumed run's
+     earlier rows took no time here). */
+  double spent = t - cli->progress_start, rate = 0;
+  size_t here = done - cli->progress_first;
+  if (spent > 0 && here > 0)
+    rate = (double) here * cli->progress_unit / spent;
+  char eta[32] = "";
+  if (rate > 0)
+    {
+      double left = (double) (total - done) * cli->progress_unit / rate;
+      if (left < 3600)
+        snprintf (eta, sizeof eta, ", %.0f:%02.0f left", floor (left / 60), fmod (left, 60));
+      else
+        snprintf (eta, sizeof eta, ", %.1f h left", left / 3600);
+    }
+  fprintf (stderr, "\r%s: %zu/%zu points", cli->prog, done * cli->progress_unit,
+           total * cli->progress_unit);
+  if (rate > 0)
+    fprintf (stderr, ", %.3g/s%s   ", rate, eta);
+  cli->progress_shown = 1;
   fflush (stderr);
 }
 
@@ -494,7 +527,7 @@ aj_cli_progress_end (struct aj_cli *cli)
 {
   if (!cli->progress_shown)
     return;
-  fprintf (stderr, "\r%*s\r", (int) strlen (cli->prog) + 44, "");
+  fprintf (stderr, "\r%*s\r", (int) strlen (cli->prog) + 72, "");
   cli->progress_shown = 0;
 }
 

@@ -103,6 +103,9 @@ struct aj_cli
   int direct;                /* -o names a device, FIFO or socket: written in place */
   int out_fd;                /* its descriptor, until a record tool's rows begin */
   int progress_shown;        /* a progress line is on the terminal */
+  size_t progress_unit;      /* points per unit of aj_cli_progress (1; a map: a row's) */
+  double progress_start;     /* when the first progress was reported (0: not yet) */
+  size_t progress_first;     /* the count done then */
   int csv, quiet, strict;
   double tau;                /* --tau, seconds per unit time; NaN: not given */
   double eta_eff;            /* NaN unless --eta-eff was given */
@@ -155,7 +158,8 @@ void aj_cli_help_steady (FILE *out);
 void aj_cli_help_relax (FILE *out);
 void aj_cli_help_records (FILE *out);
 /* Progress on stderr when it is a terminal and --quiet is not given:
-   "PROG: DONE/TOTAL", erased when DONE == TOTAL or by aj_cli_progress_end,
+   "PROG: DONE/TOTAL points, RATE/s, M:SS left" (counts times
+   cli->progress_unit), erased when DONE == TOTAL or by aj_cli_progress_end,
    which every diagnostic calls first so that no message shares its line. */
 void aj_cli_progress (struct aj_cli *cli, size_t done, size_t total);
 void aj_cli_progress_end (struct aj_cli *cli);

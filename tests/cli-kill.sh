@@ -16,9 +16,9 @@ ok $? "reference map"
 "$BIN/aj-sweep" $SWEEP -o "$TMP/sweep-ref" 2> /dev/null
 ok $? "reference sweep"
 
-# Delays in seconds: the first before the first row can finish, the rest
-# anywhere in the first 1.5 s of a run.
-delays=$(awk -v s="$seed" 'BEGIN { srand (s); printf "0.01"; for (i = 1; i < 5; i++) printf " %.2f", rand () * 1.5 }')
+# Delays in seconds: the first right after the header is written, before
+# the first row can finish; the rest anywhere in the first 1.5 s of a run.
+delays=$(awk -v s="$seed" 'BEGIN { srand (s); printf "0"; for (i = 1; i < 5; i++) printf " %.2f", rand () * 1.5 }')
 sigs="KILL TERM INT KILL TERM"
 
 for tool in aj-map aj-sweep; do
@@ -31,6 +31,11 @@ for tool in aj-map aj-sweep; do
     sig=$(echo $sigs | cut -d' ' -f$i)
     $UNIGNORE "$BIN/$tool" $args --resume -o "$out" 2> /dev/null &
     pid=$!
+    if [ $i -eq 1 ]; then
+      # the first kill lands once the header is out, before any row
+      n=0
+      until [ -s "$out.part" ] || [ $n -ge 500 ]; do sleep 0.01; n=$((n + 1)); done
+    fi
     sleep "$d"
     kill -"$sig" $pid 2> /dev/null
     wait $pid

@@ -86,8 +86,9 @@ done
 
 # -o '' is refused before the work: a slow run returns at once.
 start=$(date +%s)
-"$BIN/aj-map" --x mu_m:0.1:10:60 --y freq:0.01:100:60 --quiet -o '' 2> /dev/null
-ok $([ $? -eq 2 ] && [ $(( $(date +%s) - start )) -lt 3 ]; echo $?) "aj-map: -o '' refused before any work"
+(cd "$D" && "$bin/aj-map" --x mu_m:0.1:10:60 --y freq:0.01:100:60 --quiet -o '' 2> /dev/null)
+ok $([ $? -eq 2 ] && [ $(( $(date +%s) - start )) -lt 3 ] && [ ! -e "$D/.part" ]; echo $?) \
+  "aj-map: -o '' refused before any work"
 
 # --resume onto a .part holding the whole header and no row writes the
 # header once (it was written twice).
@@ -181,5 +182,24 @@ until [ -s "$D/hup2.part" ] || [ $n -ge 100 ]; do sleep 0.02; n=$((n + 1)); done
 kill -HUP $pid
 wait $pid
 ok $(( $? != 129 )) "aj-map: SIGHUP stops a run that does not ignore it"
+
+# Progress on a terminal (script(1) gives the tool one): points, a rate and
+# the time left, and the progress line is ended before any warning.
+if command -v script > /dev/null; then
+  bin=$(cd "$BIN" && pwd)
+  script -qc "$bin/aj-map --x mu_m:0.1:10:12 --y freq:10:30:6 -o $D/prog.dat" "$TMP/typescript" \
+    > /dev/null 2>&1 < /dev/null
+  tr '\r' '\n' < "$TMP/typescript" > "$TMP/lines"
+  grep -q 'aj-map: [0-9]*/72 points, .*/s, [0-9]*:[0-9][0-9] left' "$TMP/lines"
+  ok $? "progress on a terminal: points done, points per second, time left"
+  grep -Eq 'aj-map: [0-9]+/[0-9]+.*aj-map: mu_m' "$TMP/lines"
+  ok $(( $? == 0 )) "a warning never shares the progress line"
+  grep -q 'aj-map: mu_m = .*: ' "$TMP/lines"
+  ok $? "... and the warnings are there"
+else
+  skip "progress on a terminal" "no script(1)"
+  skip "a warning never shares the progress line" "no script(1)"
+  skip "... and the warnings are there" "no script(1)"
+fi
 
 done_testing
