@@ -40,6 +40,7 @@ usage (int status)
           "                       %d more points resolve a resonance peak\n"
           "      --input drive|fl|ext   transfer function to report (drive)\n\n",
           cli.prog, RESONANCE_POINTS + 1);
+  aj_cli_help_table (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -89,7 +90,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_TABLE_LONGOPTS,
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },

@@ -38,6 +38,7 @@ usage (int status)
           "                       theta - theta* (rad): an Octave/MATLAB script\n"
           "                       (control package), a python-control script, or\n"
           "                       the plain matrices A, B, C, D\n\n", cli.prog);
+  aj_cli_help_kv (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -97,7 +98,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_KV_LONGOPTS,
     { "export", required_argument, NULL, OPT_EXPORT },
     { NULL, 0, NULL, 0 }
   };
@@ -108,6 +109,8 @@ main (int argc, char **argv)
       export = aj_cli_choice (&cli, "--export", optarg, export_names);
     else if (!aj_cli_common (&cli, c, optarg, argv, usage))
       usage (AJ_EXIT_USAGE);
+  if (export != EXPORT_NONE && cli.json)
+    aj_cli_usage_error (&cli, "--export writes a script or matrices, not JSON");
   if (export != EXPORT_NONE && cli.csv)
     aj_cli_usage_error (&cli, "--export writes a script or matrices, not CSV");
   aj_cli_ready (&cli, argc, argv);

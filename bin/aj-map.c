@@ -66,6 +66,7 @@ usage (int status)
   aj_cli_help_steady (stdout);
   aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
+  aj_cli_help_table (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -207,7 +208,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_TABLE_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
     AJ_CLI_RECORD_LONGOPTS,
     { "x", required_argument, NULL, OPT_X },
     { "y", required_argument, NULL, OPT_Y },
@@ -285,6 +286,9 @@ main (int argc, char **argv)
       if (strcmp (name, "eta_eff") == 0 && cli.eta_option)
         aj_cli_usage_error (&cli, "the axis eta_eff conflicts with %s", cli.eta_option);
     }
+  if (shard_n && cli.header_row)
+    aj_cli_usage_error (&cli, "--shard writes the '#' header that --merge joins; "
+                        "it cannot be used with --header-row");
   if (shard_n && cli.csv)
     aj_cli_usage_error (&cli, "--shard needs the '#' header that --merge checks; "
                         "it cannot be used with --csv");

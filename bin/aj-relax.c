@@ -26,6 +26,7 @@ usage (int status)
           "not relaxed by --max-time is a failure (exit 1).\n\n", cli.prog);
   aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
+  aj_cli_help_kv (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -34,7 +35,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_KV_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
     { NULL, 0, NULL, 0 }
   };
   int c;

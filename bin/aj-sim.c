@@ -32,6 +32,7 @@ usage (int status)
           "                       and print from there\n\n", cli.prog);
   aj_cli_help_steady (stdout);
   aj_cli_help_sim (stdout);
+  aj_cli_help_table (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -40,7 +41,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_TABLE_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
     { "periods", required_argument, NULL, OPT_PERIODS },
     { "samples-per-period", required_argument, NULL, OPT_SAMPLES },
     { "theta0", required_argument, NULL, OPT_THETA0 },

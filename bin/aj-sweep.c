@@ -43,6 +43,7 @@ usage (int status)
   aj_cli_help_records (stdout);
   aj_cli_help_steady (stdout);
   aj_cli_help_sim (stdout);
+  aj_cli_help_table (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -79,7 +80,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS, AJ_CLI_RECORD_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_TABLE_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS, AJ_CLI_RECORD_LONGOPTS,
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },

@@ -1,5 +1,6 @@
 /* cli.c: the option, diagnostic and output module every tool shares. */
 #include <config.h>
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -236,6 +237,12 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
     case AJ_OPT_RESUME:
       cli->resume = 1;
       return 1;
+    case AJ_OPT_JSON:
+      cli->json = 1;
+      return 1;
+    case AJ_OPT_HEADER_ROW:
+      cli->header_row = 1;
+      return 1;
     case AJ_OPT_ETA_EFF:
       {
         double v;
@@ -373,6 +380,11 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
     }
   if (cli->simulates)
     stiffness_note (cli);
+  if (cli->json && cli->csv)
+    aj_cli_usage_error (cli, "--json and --csv are two formats: choose one");
+  if (cli->header_row && cli->csv)
+    aj_cli_usage_error (cli, "--csv already writes the column names as its first row "
+                        "(--header-row is for the '#' format)");
   if (cli->records)
     {
       if (cli->resume && !cli->out_path)
@@ -389,6 +401,113 @@ aj_cli_ready (struct aj_cli *cli, int argc, char **argv)
         aj_cli_die (cli, GSL_ENOMEM, "allocating");
     }
   aj_cli_open_output (cli);
+  if (cli->json)
+    {
+      /* Gather what the tool writes; aj_cli_finish turns it into JSON. */
+      cli->json_dest = cli->out;
+      if ((cli->out = open_memstream (&cli->json_text, &cli->json_len)) == NULL)
+        aj_cli_die (cli, GSL_ENOMEM, "allocating");
+    }
+}
+
+/* One JSON value from TEXT: a number when it is one (NaN and infinities,
+   which JSON lacks, as null), else a string. */
+static void
+json_value (FILE *out, const char *text, size_t len)
+{
+  char buf[512];
+  snprintf (buf, sizeof buf, "%.*s", (int) len, text);
+  char *end;
+  double v = strtod (buf, &end);
+  if (end != buf && *end == '\0' && !isspace ((unsigned char) buf[0]))
+    {
+      if (isfinite (v))
+        fputs (buf, out);
+      else
+        fputs ("null", out);
+      return;
+    }
+  fputc ('"', out);
+  for (const char *c = buf; *c; c++)
+    if (*c == '"' || *c == '\\')
+      fprintf (out, "\\%c", *c);
+    else if ((unsigned char) *c < 0x20)
+      fprintf (out, "\\u%04x", *c);
+    else
+      fputc (*c, out);
+  fputc ('"', out);
+}
+
+/* The "key = value" of a '#' header line LINE of N bytes (an SI value's unit
+   in parentheses dropped), or the "key value" of a body line: 1 if it has
+   one. */
+static int
+json_pair (const char *line, size_t n, const char **key, size_t *klen, const char **val,
+           size_t *vlen)
+{
+  if (line[0] == '#')
+    {
+      const char *eq = memchr (line, '=', n);
+      if (!(eq && eq > line + 2 && eq[-1] == ' ' && eq + 2 <= line + n))
+        return 0;               /* the tool line, the column names, units */
+      *key = line + 2, *klen = (size_t) (eq - 1 - *key);
+      *val = eq + 2, *vlen = n - (size_t) (*val - line);
+      const char *paren = memchr (*val, '(', *vlen);
+      if (paren && paren > *val && paren[-1] == ' ' && line[n - 1] == ')')
+        *vlen = (size_t) (paren - 1 - *val);
+      return 1;
+    }
+  *key = line, *klen = strcspn (line, " \n");
+  if (n == 0 || *klen >= n)
+    return 0;
+  *val = line + *klen + 1, *vlen = n - *klen - 1;
+  return 1;
+}
+
+/* Is KEY (KLEN bytes) the key of one of the body lines in TEXT? */
+static int
+json_body_has (const char *text, const char *key, size_t klen)
+{
+  for (const char *line = text; line && *line; )
+    {
+      const char *nl = strchr (line, '\n');
+      size_t n = nl ? (size_t) (nl - line) : strlen (line);
+      if (line[0] != '#' && n > klen && line[klen] == ' ' && memcmp (line, key, klen) == 0)
+        return 1;
+      line += n + (nl != NULL);
+    }
+  return 0;
+}
+
+void
+aj_cli_json_flush (struct aj_cli *cli)
+{
+  if (!cli->json || cli->json_dest == NULL)
+    return;
+  fclose (cli->out);
+  FILE *out = cli->out = cli->json_dest;
+  cli->json_dest = NULL;
+  /* The '#' header's values, then the keys, flat; a header name that a key
+     also uses (aj-linear's phase_deg: the drive's in the header, the
+     response's as a key) is written header_NAME. */
+  fprintf (out, "{\n  \"tool\": \"%s\", \"version\": \"%s\"", cli->prog, aj_version ());
+  for (const char *line = cli->json_text; line && *line; )
+    {
+      const char *nl = strchr (line, '\n');
+      size_t n = nl ? (size_t) (nl - line) : strlen (line);
+      const char *key, *val;
+      size_t klen, vlen;
+      if (json_pair (line, n, &key, &klen, &val, &vlen))
+        {
+          int clash = line[0] == '#' && json_body_has (cli->json_text, key, klen);
+          fprintf (out, ",\n  \"%s%.*s\": ", clash ? "header_" : "", (int) klen, key);
+          json_value (out, val, vlen);
+        }
+      line += n + (nl != NULL);
+    }
+  fputs ("\n}\n", out);
+  free (cli->json_text);
+  cli->json_text = NULL;
 }
 
 double
@@ -544,6 +663,24 @@ aj_cli_warn (struct aj_cli *cli, const char *fmt, ...)
 }
 
 void
+aj_cli_help_kv (FILE *out)
+{
+  fputs ("Format:\n"
+         "      --json           one JSON object: the tool, its version, every header\n"
+         "                       value and every key (numbers as numbers, nan as null)\n",
+         out);
+}
+
+void
+aj_cli_help_table (FILE *out)
+{
+  fputs ("Format:\n"
+         "      --header-row     the column names again as the first row after the\n"
+         "                       '#' header, for gnuplot's columnheader\n",
+         out);
+}
+
+void
 aj_cli_help_common (FILE *out)
 {
   fputs (
@@ -627,6 +764,8 @@ aj_cli_columns (struct aj_cli *cli, const char *names)
   if (!cli->csv)
     {
       fprintf (cli->out, "# %s\n", names);
+      if (cli->header_row)      /* for gnuplot's columnheader */
+        fprintf (cli->out, "%s\n", names);
       return;
     }
   for (const char *c = names; *c; c++)

@@ -20,6 +20,7 @@ enum
   AJ_OPT_STEPPER, AJ_OPT_RTOL, AJ_OPT_ATOL, AJ_OPT_MAX_PERIODS,
   AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS, AJ_OPT_THETA_DEV, AJ_OPT_CRITERION,
   AJ_OPT_MAX_TIME, AJ_OPT_METHOD, AJ_OPT_ACCURACY, AJ_OPT_RESUME, AJ_OPT_TAU,
+  AJ_OPT_JSON, AJ_OPT_HEADER_ROW,
   AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
   AJ_CLI_TOOL = 512
 };
@@ -80,6 +81,14 @@ enum
 #define AJ_CLI_RECORD_LONGOPTS \
   { "resume", no_argument, NULL, AJ_OPT_RESUME }
 
+/* Key-value tools (aj-linear, aj-relax, aj-dimless) take these. */
+#define AJ_CLI_KV_LONGOPTS \
+  { "json", no_argument, NULL, AJ_OPT_JSON }
+
+/* Table tools (aj-bode, aj-sim, aj-sweep, aj-map) take these. */
+#define AJ_CLI_TABLE_LONGOPTS \
+  { "header-row", no_argument, NULL, AJ_OPT_HEADER_ROW }
+
 /* Tools that relax the joint (aj-relax, aj-map) take these. */
 #define AJ_CLI_RELAX_LONGOPTS \
   { "theta-dev", required_argument, NULL, AJ_OPT_THETA_DEV }, \
@@ -107,6 +116,11 @@ struct aj_cli
   double progress_start;     /* when the first progress was reported (0: not yet) */
   size_t progress_first;     /* the count done then */
   int csv, quiet, strict;
+  int json;                  /* --json: the header and keys as one JSON object */
+  int header_row;            /* --header-row: column names as the first data row too */
+  FILE *json_dest;           /* with --json, where the object goes (cli->out gathers) */
+  char *json_text;           /* what the tool wrote, turned into JSON at the end */
+  size_t json_len;
   double tau;                /* --tau, seconds per unit time; NaN: not given */
   double eta_eff;            /* NaN unless --eta-eff was given */
   const char *eta_option;    /* the last --eta-a/--eta-fl/--eta-ext given */
@@ -194,8 +208,11 @@ void aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
 /* "PROG: WHAT: <aj_strerror (status)>" on stderr, exit 1. */
 void aj_cli_die (struct aj_cli *cli, int status, const char *what)
   __attribute__ ((noreturn));
-/* Print the shared part of --help. */
+/* Print the shared part of --help, and the parts for key-value and table
+   tools (--json, --header-row). */
 void aj_cli_help_common (FILE *out);
+void aj_cli_help_kv (FILE *out);
+void aj_cli_help_table (FILE *out);
 /* --version. */
 void aj_cli_version (struct aj_cli *cli) __attribute__ ((noreturn));
 
@@ -248,6 +265,10 @@ int aj_cli_end_record (struct aj_cli *cli);
 /* Stop after a signal: close the output, say where the finished rows are,
    and die of the signal. */
 void aj_cli_interrupted (struct aj_cli *cli, int sig) __attribute__ ((noreturn));
+
+/* With --json, turn what the tool wrote into the JSON object and write it
+   (aj_cli_finish calls it). */
+void aj_cli_json_flush (struct aj_cli *cli);
 
 /* Close the output (renaming -o's temporary or FILE.part into place) and
    return the exit status: 0, or 1 after a write error. */

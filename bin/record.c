@@ -424,6 +424,7 @@ aj_cli_interrupted (struct aj_cli *cli, int sig)
 int
 aj_cli_finish (struct aj_cli *cli)
 {
+  aj_cli_json_flush (cli);
   int bad = ferror (cli->out);
   if (cli->part_path)
     {
