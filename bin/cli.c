@@ -85,9 +85,37 @@ aj_cli_die (struct aj_cli *cli, int status, const char *what)
   aj_cli_exit (AJ_EXIT_FAIL);
 }
 
+/* After --help and --version: standard output is closed and a failed write
+   (a full disk, /dev/full) is exit 1 with a message, as coreutils'
+   close_stdout makes it.  Run at exit, since the tools' usage () exits. */
+static const char *stdout_prog;
+
+static void
+close_stdout (void)
+{
+  int failed = ferror (stdout);
+  errno = 0;
+  if (fclose (stdout) != 0 || failed)
+    {
+      fprintf (stderr, "%s: write error%s%s\n", stdout_prog, errno ? ": " : "",
+               errno ? strerror (errno) : "");
+      _exit (AJ_EXIT_FAIL);
+    }
+}
+
+static void
+check_stdout_at_exit (struct aj_cli *cli)
+{
+  if (aj_cli_escape || stdout_prog)   /* a harness lives on; or done already */
+    return;
+  stdout_prog = cli->prog;
+  atexit (close_stdout);
+}
+
 void
 aj_cli_version (struct aj_cli *cli)
 {
+  check_stdout_at_exit (cli);
   printf ("%s (%s) %s\n", cli->prog, PACKAGE_NAME, aj_version ());
   aj_cli_exit (AJ_EXIT_OK);
 }
@@ -205,6 +233,7 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
   switch (c)
     {
     case AJ_OPT_HELP:
+      check_stdout_at_exit (cli);
       usage (AJ_EXIT_OK);
       return 1;
     case AJ_OPT_VERSION:

@@ -114,6 +114,15 @@ if [ -w /dev/full ]; then
     [ $st = 1 ] && grep -q 'No space left on device' "$TMP/err"
     ok $? "$cmd: a write error (/dev/full) is exit 1, and says why"
   done
+  # --help and --version too, as coreutils' close_stdout makes it.
+  for tool in $TOOLS aj-map aj-dimless; do
+    for opt in --help --version; do
+      "$BIN/$tool" $opt > /dev/full 2> "$TMP/err"
+      st=$?
+      [ $st = 1 ] && grep -q "^$tool: write error" "$TMP/err"
+      ok $? "$tool $opt > /dev/full: exit 1, and says so"
+    done
+  done
 else
   skip "a write error (/dev/full) is exit 1" "no /dev/full"
 fi
