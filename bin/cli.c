@@ -1,5 +1,6 @@
 /* cli.c: the option, diagnostic and output module every tool shares. */
 #include <config.h>
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -138,14 +139,17 @@ bad_value (struct aj_cli *cli, const char *opt, const char *arg,
                       expected);
 }
 
-/* strtod over the whole string, finite; 0 on failure. */
+/* strtod over the whole string, finite; 0 on failure.  strtod and strtol
+   skip leading white space, which is refused as a trailing space is; a
+   leading '+' is accepted by both. */
 static int
 parse_double (const char *arg, double *v)
 {
   char *end;
   errno = 0;
   *v = strtod (arg, &end);
-  return end != arg && *end == '\0' && errno != ERANGE && isfinite (*v);
+  return !isspace ((unsigned char) *arg) && end != arg && *end == '\0' && errno != ERANGE
+         && isfinite (*v);
 }
 
 double
@@ -182,7 +186,8 @@ aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg, long min,
   char *end, expected[80];
   errno = 0;
   long v = strtol (arg, &end, 10);
-  if (end == arg || *end != '\0' || errno == ERANGE || v < min || v > max)
+  if (isspace ((unsigned char) *arg) || end == arg || *end != '\0' || errno == ERANGE
+      || v < min || v > max)
     {
       snprintf (expected, sizeof expected, "a whole number from %ld to %ld",
                 min, max);

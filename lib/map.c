@@ -1,6 +1,7 @@
 /* map.c: metrics over a 2-D parameter grid, computed in parallel and
    handed back row by row in grid order. */
 #include <config.h>
+#include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,7 +47,7 @@ static int
 parse_number (const char *s, size_t len, double *v)
 {
   char buf[64], *end;
-  if (len == 0 || len >= sizeof buf)
+  if (len == 0 || len >= sizeof buf || isspace ((unsigned char) *s))   /* strtod would skip it */
     return 0;
   memcpy (buf, s, len);
   buf[len] = '\0';
@@ -82,7 +83,7 @@ aj_axis_parse (const char *spec, aj_axis *axis, const char **why)
   if (!parse_number (field[1], len[1], &a.min) || !parse_number (field[2], len[2], &a.max))
     return axis_fail (why, "MIN and MAX must be finite numbers", AJ_ESYNTAX);
   char nbuf[32], *end;
-  if (len[3] == 0 || len[3] >= sizeof nbuf)
+  if (len[3] == 0 || len[3] >= sizeof nbuf || isspace ((unsigned char) *field[3]))
     return axis_fail (why, "N must be a whole number >= 1", AJ_ESYNTAX);
   memcpy (nbuf, field[3], len[3]);
   nbuf[len[3]] = '\0';

@@ -97,6 +97,24 @@ for args in "--points 0" "--points 1.5" "--points -3" "--points 99999999999" "--
     "aj-bode $args: exit 2, one line, no output"
 done
 
+# strtod and strtol skip leading white space: it is refused as a trailing
+# space is, in every number parser; a leading '+' is accepted.
+refused () {  # refused TOOL ARGS...: exit 2 with one line
+  run "$@"
+  ok $(( status != 2 || $(wc -l < "$TMP/err") != 1 )) "$*: refused (exit 2)"
+}
+refused aj-linear --inertia " 0.1"
+refused aj-linear --inertia "0.1 "
+refused aj-linear --inertia "	0.1"
+refused aj-bode --points " 3"
+refused aj-sim --rtol " 1e-3"
+refused aj-dimless --mass " 1"
+refused aj-map --shard " 1/2" --x eta_p:1:2:2 --y freq:1:2:2
+refused aj-map --x "eta_p: 1:2:2" --y freq:1:2:2
+refused aj-map --x "eta_p:1:2: 2" --y freq:1:2:2
+run aj-linear --inertia +0.1
+ok $status "a leading '+' is accepted"
+
 # -o replaces the file only on success, and a bad directory is an I/O error.
 echo old > "$TMP/kept"
 run aj-bode --inertia 0 -o "$TMP/kept"

@@ -63,7 +63,8 @@ main (void)
       "a linear axis from 0");
   ok (aj_axis_parse ("freq:1:1:1", &a, &why) == AJ_OK && aj_axis_value (&a, 0) == 1, "one point");
   const char *bad_syntax[] = { "foo:1:2:3", "eta_p:1:2", "eta_p:1:2:3:4:5", "eta_p:x:2:3",
-                               "eta_p:1:2:3.5", "eta_p:1:2:0", "eta_p:1:2:3:loglog", "", "eta_p:1:nan:3" };
+                               "eta_p:1:2:3.5", "eta_p:1:2:0", "eta_p:1:2:3:loglog", "", "eta_p:1:nan:3",
+                               "eta_p: 1:2:3", "eta_p:1: 2:3", "eta_p:1:2: 3" };
   int all = 1;
   for (size_t i = 0; i < sizeof bad_syntax / sizeof *bad_syntax; i++)
     all &= aj_axis_parse (bad_syntax[i], &a, &why) == AJ_ESYNTAX && why != NULL;
