@@ -141,15 +141,15 @@ bad_value (struct aj_cli *cli, const char *opt, const char *arg,
 
 /* strtod over the whole string, finite; 0 on failure.  strtod and strtol
    skip leading white space, which is refused as a trailing space is; a
-   leading '+' is accepted by both. */
+   leading '+' is accepted by both.  ERANGE alone is no failure: an
+   underflow (1e-320) gives a subnormal or zero, finite, for the range check
+   to judge; an overflow gives HUGE_VAL, which is not finite. */
 static int
 parse_double (const char *arg, double *v)
 {
   char *end;
-  errno = 0;
   *v = strtod (arg, &end);
-  return !isspace ((unsigned char) *arg) && end != arg && *end == '\0' && errno != ERANGE
-         && isfinite (*v);
+  return !isspace ((unsigned char) *arg) && end != arg && *end == '\0' && isfinite (*v);
 }
 
 double

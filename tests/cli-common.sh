@@ -115,6 +115,16 @@ refused aj-map --x "eta_p:1:2: 2" --y freq:1:2:2
 run aj-linear --inertia +0.1
 ok $status "a leading '+' is accepted"
 
+# An underflow (strtod's ERANGE with a subnormal or zero) is a finite number
+# for the range check to judge; only an overflow is not finite.
+run aj-linear --eta-p 1e-320
+ok $(( status || ! $(grep -c '^# eta_p = 9.99989e-321$' "$TMP/out") )) "--eta-p 1e-320: a subnormal, accepted"
+run aj-dimless --mass 1e-320
+ok $status "aj-dimless --mass 1e-320: accepted"
+run aj-linear --inertia 1e-400
+grep -q "invalid value '1e-400' (expected a finite number > 0)" "$TMP/err"
+ok $(( $? || status != 2 )) "--inertia 1e-400 rounds to 0: refused by the range"
+
 # -o replaces the file only on success, and a bad directory is an I/O error.
 echo old > "$TMP/kept"
 run aj-bode --inertia 0 -o "$TMP/kept"
