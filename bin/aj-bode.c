@@ -100,6 +100,7 @@ main (int argc, char **argv)
   long points = 200;
   int c, input = INPUT_DRIVE;
   aj_cli_init (&cli, "aj-bode");
+  aj_cli_longopts (&cli, longopts);
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     switch (c)
       {

@@ -38,6 +38,7 @@ main (int argc, char **argv)
   static const struct option longopts[] = { AJ_CLI_LONGOPTS, { NULL, 0, NULL, 0 } };
   int c;
   aj_cli_init (&cli, "aj-linear");
+  aj_cli_longopts (&cli, longopts);
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     if (!aj_cli_common (&cli, c, optarg, argv, usage))
       usage (AJ_EXIT_USAGE);

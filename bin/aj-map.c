@@ -220,6 +220,7 @@ main (int argc, char **argv)
   m.metrics[0] = AJ_METRIC_P2P;
   m.nmetrics = 1;
   aj_cli_init (&cli, "aj-map");
+  aj_cli_longopts (&cli, longopts);
   cli.simulates = 1;
 #ifdef HAVE_MPI
   if (aj_map_mpi_init (&argc, &argv, &rank, &ranks) < 0)

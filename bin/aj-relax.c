@@ -39,6 +39,7 @@ main (int argc, char **argv)
   };
   int c;
   aj_cli_init (&cli, "aj-relax");
+  aj_cli_longopts (&cli, longopts);
   cli.simulates = 1;
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     if (!aj_cli_common (&cli, c, optarg, argv, usage))

@@ -52,6 +52,7 @@ main (int argc, char **argv)
   long samples = 100;
   int c, steady = 0;
   aj_cli_init (&cli, "aj-sim");
+  aj_cli_longopts (&cli, longopts);
   cli.simulates = 1;
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     switch (c)

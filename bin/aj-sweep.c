@@ -89,6 +89,7 @@ main (int argc, char **argv)
   long points = 41;
   int c;
   aj_cli_init (&cli, "aj-sweep");
+  aj_cli_longopts (&cli, longopts);
   cli.simulates = 1;
   cli.records = 1;
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)

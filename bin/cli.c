@@ -58,6 +58,12 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
 }
 
 void
+aj_cli_longopts (struct aj_cli *cli, const struct option *longopts)
+{
+  cli->longopts = longopts;
+}
+
+void
 aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
 {
   va_list ap;
@@ -213,6 +219,27 @@ aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
   return i;
 }
 
+/* getopt_long says '?' both for an unknown option and for a prefix of
+   several (it accepts a unique one): name the candidates of the second. */
+static void
+ambiguous_option (struct aj_cli *cli, const char *arg)
+{
+  size_t len = strcspn (arg + 2, "="), used = 0;
+  int n = 0;
+  char list[2048] = "";
+  if (cli->longopts == NULL || strncmp (arg, "--", 2) != 0 || len == 0)
+    return;
+  for (const struct option *o = cli->longopts; o->name; o++)
+    if (strncmp (o->name, arg + 2, len) == 0 && used < sizeof list)
+      {
+        n++;
+        used += (size_t) snprintf (list + used, sizeof list - used, " '--%s'", o->name);
+      }
+  if (n > 1)
+    aj_cli_usage_error (cli, "option '%.*s' is ambiguous; possibilities:%s", (int) len + 2,
+                        arg, list);
+}
+
 static void
 set_param (struct aj_cli *cli, int index, const char *arg)
 {
@@ -335,6 +362,7 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
         /* getopt_long's way of saying that a flag was given a value */
         aj_cli_usage_error (cli, "option '%.*s' takes no value", (int) strcspn (argv[optind - 1], "="),
                             argv[optind - 1]);
+      ambiguous_option (cli, argv[optind - 1]);
       aj_cli_usage_error (cli, "unrecognized option '%s'", argv[optind - 1]);
     default:
       if (c >= AJ_OPT_PARAM && c < AJ_OPT_PARAM + NPARAM_OPTIONS)

@@ -94,6 +94,7 @@ enum
 struct aj_cli
 {
   const char *prog;          /* the tool's name, for messages */
+  const struct option *longopts; /* the tool's, to name an ambiguous prefix */
   aj_params p;               /* defaults, then what the options say */
   FILE *out;                 /* stdout, or the temporary behind -o */
   const char *out_path;      /* -o FILE, or NULL */
@@ -130,6 +131,9 @@ struct aj_cli
 
 /* Defaults, GSL's aborting error handler off. */
 void aj_cli_init (struct aj_cli *cli, const char *prog);
+/* The tool's long options (the array given to getopt_long), so that an
+   ambiguous prefix (--eta) is called so, with its candidates. */
+void aj_cli_longopts (struct aj_cli *cli, const struct option *longopts);
 
 /* Handle a common option C (returns 1), or return 0 if C is not one.
    --help calls USAGE (0); a getopt error ('?' or ':') is a usage error. */

@@ -50,6 +50,7 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
     {
       int c;
       aj_cli_init (&cli, "aj-fuzz");
+      aj_cli_longopts (&cli, longopts);
       cli.simulates = 1;
       optind = 0;               /* GNU getopt: start over */
       while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)

@@ -125,6 +125,18 @@ run aj-linear --inertia 1e-400
 grep -q "invalid value '1e-400' (expected a finite number > 0)" "$TMP/err"
 ok $(( $? || status != 2 )) "--inertia 1e-400 rounds to 0: refused by the range"
 
+# getopt_long accepts a unique prefix of a long option; a prefix of several
+# is called ambiguous, with the candidates.
+for tool in $TOOLS aj-map; do
+  run "$tool" --eta 5
+  grep -q "^$tool: option '--eta' is ambiguous; possibilities: .*'--eta-a' '--eta-fl'" "$TMP/err"
+  ok $(( $? || status != 2 )) "$tool --eta: ambiguous, with the candidates"
+done
+run aj-linear --iner 0.2
+ok $(( status || ! $(grep -c '^# inertia = 0.2$' "$TMP/out") )) "a unique prefix (--iner) is accepted"
+run aj-dimless --mas 2
+ok $status "aj-dimless: a unique prefix (--mas) is accepted"
+
 # -o replaces the file only on success, and a bad directory is an I/O error.
 echo old > "$TMP/kept"
 run aj-bode --inertia 0 -o "$TMP/kept"
