@@ -127,7 +127,13 @@ aj_axis_value (const aj_axis *a, size_t i)
   if (i + 1 >= a->n)
     return a->max;
   double u = (double) i / (double) (a->n - 1);
-  return a->log ? a->min * pow (a->max / a->min, u) : a->min + (a->max - a->min) * u;
+  if (!a->log)
+    return a->min + (a->max - a->min) * u;
+  double ratio = a->max / a->min;
+  if (isfinite (ratio))
+    return a->min * pow (ratio, u);
+  /* Over 308 decades the ratio overflows: step in logarithms instead. */
+  return exp (log (a->min) + (log (a->max) - log (a->min)) * u);
 }
 
 /* ------------------------------------------------------------------ spec */

@@ -102,4 +102,11 @@ for args in "--x foo:1:2:3 --y eta_p:1:2:3" "--x eta_p:1:2:0 --y freq:1:2:3" \
   ok $(( status != 2 || $(wc -l < "$TMP/err") != 1 || $(wc -c < "$TMP/out") )) \
     "aj-map $args: exit 2, one line, no output"
 done
+
+# A log axis over 600 decades (MAX / MIN overflows): finite points, exact ends.
+run aj-map --x eta_p:1e-300:1e300:5:log --y freq:1:1:1 --metric lin_p2p --quiet
+xs=$(awk '!/^#/ && NF { printf "%s ", $1 }' "$TMP/out")
+ok $(( status || $(grep -c inf "$TMP/out") )) "600 decades: no inf point ($xs)"
+[ "$xs" = "1e-300 1e-150 1 1e+150 1e+300 " ]
+ok $? "600 decades: the ends are MIN and MAX, the points between log-spaced"
 done_testing

@@ -52,12 +52,18 @@ main (void)
 {
   aj_axis a;
   const char *why;
-  plan (28);
+  plan (33);
 
   ok (aj_axis_parse ("eta_p:1e-2:1e3:100", &a, &why) == AJ_OK && a.n == 100 && a.log
       && strcmp (aj_axis_names[a.param], "eta_p") == 0, "eta_p:1e-2:1e3:100 (log by default)");
   ok (aj_axis_value (&a, 0) == 1e-2 && aj_axis_value (&a, 99) == 1e3, "ends exact");
   is_rel (aj_axis_value (&a, 33), 1e-2 * pow (1e5, 33.0 / 99), 1e-14, "log spacing");
+  /* 600 decades: MAX / MIN overflows, yet every point is finite. */
+  ok (aj_axis_parse ("eta_p:1e-300:1e300:5:log", &a, &why) == AJ_OK, "eta_p:1e-300:1e300:5:log");
+  ok (aj_axis_value (&a, 0) == 1e-300 && aj_axis_value (&a, 4) == 1e300, "its ends are MIN and MAX");
+  is_rel (aj_axis_value (&a, 1), 1e-150, 1e-12, "a point between is finite, in log steps");
+  is_rel (aj_axis_value (&a, 2), 1, 1e-12, "the middle is 1");
+  is_rel (aj_axis_value (&a, 3), 1e150, 1e-12, "and the next 1e150");
   ok (aj_axis_parse ("mu_m:-1:1:5:lin", &a, &why) == GSL_EDOM, "mu_m below its range: EDOM");
   ok (aj_axis_parse ("amplitude:0:2:5:lin", &a, &why) == AJ_OK && aj_axis_value (&a, 1) == 0.5,
       "a linear axis from 0");
