@@ -51,7 +51,9 @@ parse_number (const char *s, size_t len, double *v)
     return 0;
   memcpy (buf, s, len);
   buf[len] = '\0';
+  aj__numeric locale = aj__c_numeric ();
   *v = strtod (buf, &end);
+  aj__host_numeric (locale);
   return *end == '\0' && isfinite (*v);
 }
 

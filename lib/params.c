@@ -185,12 +185,14 @@ void
 aj_fprint_exact (FILE *out, double v)
 {
   char buf[40];
+  aj__numeric locale = aj__c_numeric ();
   for (int prec = 6; prec <= 17; prec++)
     {
       snprintf (buf, sizeof buf, "%.*g", prec, v);
       if (strtod (buf, NULL) == v)
         break;
     }
+  aj__host_numeric (locale);
   fputs (buf, out);
 }
 

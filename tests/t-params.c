@@ -1,6 +1,8 @@
 /* t-params: defaults of MODEL.md section 1, range checks that name the
-   field, setting by name, the eta_eff rule, the reproducible header. */
+   field, setting by name, the eta_eff rule, the reproducible header; numbers
+   read and written in the C locale whatever the host program's. */
 #include <config.h>
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,13 +34,72 @@ rejected (const char *field, double value)
          && bad != NULL && strcmp (bad, field) == 0;
 }
 
+/* A host program under de_DE.UTF-8 (',' the decimal point): the library
+   still reads and writes '.'.  The locale is made with localedef in a
+   temporary LOCPATH when the system lacks it; without localedef and its
+   sources (Debian's locales package) the checks are skipped. */
+#define LOCALE_CHECKS 5
+static void
+host_locale (void)
+{
+  char dir[] = "/tmp/t-params.XXXXXX", cmd[256];
+  const char *why = NULL;
+  int made = 0;
+  if (setlocale (LC_ALL, "de_DE.UTF-8") == NULL)
+    {
+      if (mkdtemp (dir) == NULL)
+        why = "no temporary directory";
+      else
+        {
+          made = 1;
+          snprintf (cmd, sizeof cmd, "localedef -i de_DE -f UTF-8 %s/de_DE.UTF-8 2>/dev/null", dir);
+          if (system (cmd) != 0)
+            why = "localedef could not make de_DE.UTF-8 (Debian: apt-get install locales)";
+          else if (setenv ("LOCPATH", dir, 1) != 0 || setlocale (LC_ALL, "de_DE.UTF-8") == NULL)
+            why = "de_DE.UTF-8 made but not loaded";
+        }
+    }
+  if (why)
+    for (int i = 0; i < LOCALE_CHECKS; i++)
+      ok (1, "host locale de_DE.UTF-8 # SKIP %s", why);
+  else
+    {
+      char text[64], *buf = NULL;
+      size_t len = 0;
+      aj_axis a;
+      aj_params p;
+      snprintf (text, sizeof text, "%g", 0.25);
+      ok (strcmp (text, "0,25") == 0, "the host prints 0.25 as %s under de_DE.UTF-8", text);
+      ok (aj_axis_parse ("amplitude:0.5:1.5:3:lin", &a, NULL) == AJ_OK && a.min == 0.5
+          && a.max == 1.5, "aj_axis_parse reads 0.5 and 1.5 under de_DE.UTF-8");
+      ok (aj_axis_parse ("amplitude:0,5:1:3:lin", &a, NULL) == AJ_ESYNTAX,
+          "and refuses 0,5 there as in the C locale");
+      aj_params_default (&p);
+      p.lmin_fl = 0.25;
+      FILE *f = open_memstream (&buf, &len);
+      aj_params_fprint (f, &p);
+      fclose (f);
+      ok (buf && strstr (buf, "# lmin_fl = 0.25\n") != NULL, "aj_params_fprint writes 0.25");
+      snprintf (text, sizeof text, "%g", 0.25);
+      ok (strcmp (text, "0,25") == 0, "and the host's locale is as it was (%s)", text);
+      free (buf);
+      setlocale (LC_ALL, "C");
+    }
+  if (made)
+    {
+      snprintf (cmd, sizeof cmd, "rm -rf %s", dir);
+      if (system (cmd) != 0)
+        diag ("could not remove %s", dir);
+    }
+}
+
 int
 main (void)
 {
   aj_params p;
   const char *bad = "unset";
   double v;
-  plan (33);
+  plan (38);
 
   aj_params_default (&p);
   ok (aj_params_check (&p, &bad) == AJ_OK && bad == NULL, "defaults pass the check");
@@ -123,5 +184,6 @@ main (void)
   ok (aj_strerror (GSL_EMAXITER) != NULL && strlen (aj_strerror (GSL_EMAXITER)) > 0,
       "GSL codes pass through aj_strerror");
   ok (strcmp (aj_version (), PACKAGE_VERSION) == 0, "aj_version");
+  host_locale ();
   return exit_status ();
 }
