@@ -288,7 +288,9 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
       v[AJ_METRIC_THD] = st.thd;
       v[AJ_METRIC_EXT] = st.ext;
       v[AJ_METRIC_FL] = st.fl;
-      v[AJ_METRIC_NL_RATIO] = st.p2p / v[AJ_METRIC_LIN_P2P];
+      /* No linear motion to compare with (no drive reaches the linear
+         model: amplitude 0, mu_j 0, gating at zero activation): undefined. */
+      v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st.p2p / v[AJ_METRIC_LIN_P2P] : NAN;
     }
   if (wants (m, AJ_METRIC_RELAX, AJ_METRIC_RELAX))
     {

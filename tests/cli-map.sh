@@ -109,4 +109,12 @@ xs=$(awk '!/^#/ && NF { printf "%s ", $1 }' "$TMP/out")
 ok $(( status || $(grep -c inf "$TMP/out") )) "600 decades: no inf point ($xs)"
 [ "$xs" = "1e-300 1e-150 1 1e+150 1e+300 " ]
 ok $? "600 decades: the ends are MIN and MAX, the points between log-spaced"
+# nl_ratio = p2p / lin_p2p is nan, not inf, where lin_p2p is 0 (no drive
+# reaches the linear model); the point still succeeds.
+for args in "--gating activation" "--amplitude 0" "--mu-j 0"; do
+  # shellcheck disable=SC2086
+  run aj-map --x freq:1:1:1 --y gamma:1:1:1 --metric p2p,lin_p2p,nl_ratio --quiet $args
+  ok $(( status || $(awk '!/^#/ && NF && !($4 == 0 && $5 == "nan")' "$TMP/out" | wc -l) )) \
+    "aj-map $args: lin_p2p 0, nl_ratio nan, exit 0"
+done
 done_testing
