@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_errno.h>
 #include "cli.h"
@@ -32,6 +33,29 @@ usage (int status)
 static const char *const regime_names[] = { "undefined", "pass-through",
                                             "low-pass", "stop-band" };
 
+/* At extreme parameters (inertia beyond about 1e304 with k 2002, where
+   4 k J overflows) the poles and the response at --freq leave double range:
+   those keys print inf or nan, which the model never gives.  Say which. */
+static void
+overflow_warning (const aj_summary *s)
+{
+  const struct { const char *key; double v; } keys[] = {
+    { "pole1_re", GSL_REAL (s->lin.pole[0]) }, { "pole1_im", GSL_IMAG (s->lin.pole[0]) },
+    { "pole2_re", GSL_REAL (s->lin.pole[1]) }, { "pole2_im", GSL_IMAG (s->lin.pole[1]) },
+    { "wn", s->lin.wn }, { "zeta", s->lin.zeta }, { "bandwidth", s->dc_gain > 0 ? s->bandwidth : 0 },
+    { "mag", s->at.mag }, { "phase_deg", s->at.phase }, { "lin_p2p_deg", s->at.p2p },
+    { "rho_db", s->p_rigid > 0 ? s->at.rho_db : 0 },
+  };
+  char list[256] = "";
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+    if (!isfinite (keys[i].v))
+      snprintf (list + strlen (list), sizeof list - strlen (list), " %s", keys[i].key);
+  if (*list)
+    fprintf (stderr, "%s: warning: the linearisation leaves double range at these parameters "
+             "(k %g, c %g, inertia %g):%s not finite\n", cli.prog, s->lin.k, s->lin.c,
+             cli.p.inertia, list);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -51,6 +75,7 @@ main (int argc, char **argv)
   int status = aj_summary_eval (r, &cli.p, &s);
   if (status)
     aj_cli_die (&cli, status, "linearising");
+  overflow_warning (&s);
 
   aj_cli_header (&cli);
   aj_cli_columns (&cli, "key value");

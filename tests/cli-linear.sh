@@ -62,4 +62,18 @@ ok $(( status != 1 || $(wc -c < "$TMP/out") )) "no equilibrium: exit 1, no outpu
 run aj-linear --csv
 head -n 1 "$TMP/out" | grep -q '^key,value$' && grep -q '^k,2002$' "$TMP/out"
 ok $? "--csv"
+# Beyond double range (4 k J overflows): inf and nan keys, exit 0, and a
+# warning naming them; none at the defaults or without a drive.
+run aj-linear --inertia 1e305
+ok $(( status || $(key "$TMP/out" pole1_im | grep -c '^inf$') != 1 )) "--inertia 1e305: pole1_im inf, exit 0"
+grep -q "^aj-linear: warning: .* pole1_im pole2_im bandwidth mag phase_deg lin_p2p_deg rho_db not finite$" "$TMP/err"
+ok $? "--inertia 1e305: a warning names the keys that are not finite"
+run aj-linear --inertia 1e-310
+grep -q "warning: .* pole2_re wn not finite$" "$TMP/err"
+ok $(( $? || status )) "--inertia 1e-310: pole2_re and wn named"
+for args in "" "--amplitude 0" "--mu-j 0"; do
+  # shellcheck disable=SC2086
+  run aj-linear $args
+  ok $(( status || $(wc -c < "$TMP/err") )) "aj-linear $args: no warning"
+done
 done_testing
