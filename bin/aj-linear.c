@@ -94,6 +94,29 @@ export_model (const aj_summary *s, int form)
 static const char *const regime_names[] = { "undefined", "pass-through",
                                             "low-pass", "stop-band" };
 
+/* At extreme parameters (inertia beyond about 1e304 with k 2002, where
+   4 k J overflows) the poles and the response at --freq leave double range:
+   those keys print inf or nan, which the model never gives.  Say which. */
+static void
+overflow_warning (const aj_summary *s)
+{
+  const struct { const char *key; double v; } keys[] = {
+    { "pole1_re", GSL_REAL (s->lin.pole[0]) }, { "pole1_im", GSL_IMAG (s->lin.pole[0]) },
+    { "pole2_re", GSL_REAL (s->lin.pole[1]) }, { "pole2_im", GSL_IMAG (s->lin.pole[1]) },
+    { "wn", s->lin.wn }, { "zeta", s->lin.zeta }, { "bandwidth", s->dc_gain > 0 ? s->bandwidth : 0 },
+    { "mag", s->at.mag }, { "phase_deg", s->at.phase }, { "lin_p2p_deg", s->at.p2p },
+    { "rho_db", s->p_rigid > 0 ? s->at.rho_db : 0 },
+  };
+  char list[256] = "";
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+    if (!isfinite (keys[i].v))
+      snprintf (list + strlen (list), sizeof list - strlen (list), " %s", keys[i].key);
+  if (*list)
+    fprintf (stderr, "%s: warning: the linearisation leaves double range at these parameters "
+             "(k %g, c %g, inertia %g):%s not finite\n", cli.prog, s->lin.k, s->lin.c,
+             cli.p.inertia, list);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -104,6 +127,7 @@ main (int argc, char **argv)
   };
   int c, export = EXPORT_NONE;
   aj_cli_init (&cli, "aj-linear");
+  aj_cli_longopts (&cli, longopts);
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     if (c == OPT_EXPORT)
       export = aj_cli_choice (&cli, "--export", optarg, export_names);
@@ -122,9 +146,14 @@ main (int argc, char **argv)
   int status = aj_summary_eval (r, &cli.p, &s);
   if (status)
     aj_cli_die (&cli, status, "linearising");
+  overflow_warning (&s);
   aj_step_info step;
   if ((status = aj_linear_step_info (&s.lin, &step)))
-    aj_cli_die (&cli, status, "the step response");
+    {
+      /* Out of double range (see overflow_warning): the other keys stand. */
+      step.overshoot = step.peak_time = step.rise_time = step.settling_time = NAN;
+      aj_cli_warn (&cli, "warning: the step response keys are nan (%s)", aj_strerror (status));
+    }
 
   if (export != EXPORT_NONE)
     {

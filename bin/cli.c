@@ -57,6 +57,12 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
 }
 
 void
+aj_cli_longopts (struct aj_cli *cli, const struct option *longopts)
+{
+  cli->longopts = longopts;
+}
+
+void
 aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
 {
   va_list ap;
@@ -96,9 +102,37 @@ aj_cli_die (struct aj_cli *cli, int status, const char *what)
   abort ();                     /* not reached: aj_cli_error exits */
 }
 
+/* After --help and --version: standard output is closed and a failed write
+   (a full disk, /dev/full) is exit 1 with a message, as coreutils'
+   close_stdout makes it.  Run at exit, since the tools' usage () exits. */
+static const char *stdout_prog;
+
+static void
+close_stdout (void)
+{
+  int failed = ferror (stdout);
+  errno = 0;
+  if (fclose (stdout) != 0 || failed)
+    {
+      fprintf (stderr, "%s: write error%s%s\n", stdout_prog, errno ? ": " : "",
+               errno ? strerror (errno) : "");
+      _exit (AJ_EXIT_FAIL);
+    }
+}
+
+static void
+check_stdout_at_exit (struct aj_cli *cli)
+{
+  if (aj_cli_escape || stdout_prog)   /* a harness lives on; or done already */
+    return;
+  stdout_prog = cli->prog;
+  atexit (close_stdout);
+}
+
 void
 aj_cli_version (struct aj_cli *cli)
 {
+  check_stdout_at_exit (cli);
   printf ("%s (%s) %s\n", cli->prog, PACKAGE_NAME, aj_version ());
   aj_cli_exit (AJ_EXIT_OK);
 }
@@ -121,14 +155,17 @@ bad_value (struct aj_cli *cli, const char *opt, const char *arg,
                       expected);
 }
 
-/* strtod over the whole string, finite; 0 on failure. */
+/* strtod over the whole string, finite; 0 on failure.  strtod and strtol
+   skip leading white space, which is refused as a trailing space is; a
+   leading '+' is accepted by both.  ERANGE alone is no failure: an
+   underflow (1e-320) gives a subnormal or zero, finite, for the range check
+   to judge; an overflow gives HUGE_VAL, which is not finite. */
 static int
 parse_double (const char *arg, double *v)
 {
   char *end;
-  errno = 0;
   *v = strtod (arg, &end);
-  return end != arg && *end == '\0' && errno != ERANGE && isfinite (*v);
+  return !isspace ((unsigned char) *arg) && end != arg && *end == '\0' && isfinite (*v);
 }
 
 double
@@ -165,7 +202,8 @@ aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg, long min,
   char *end, expected[80];
   errno = 0;
   long v = strtol (arg, &end, 10);
-  if (end == arg || *end != '\0' || errno == ERANGE || v < min || v > max)
+  if (isspace ((unsigned char) *arg) || end == arg || *end != '\0' || errno == ERANGE
+      || v < min || v > max)
     {
       snprintf (expected, sizeof expected, "a whole number from %ld to %ld",
                 min, max);
@@ -189,6 +227,27 @@ aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
       bad_value (cli, opt, arg, expected);
     }
   return i;
+}
+
+/* getopt_long says '?' both for an unknown option and for a prefix of
+   several (it accepts a unique one): name the candidates of the second. */
+static void
+ambiguous_option (struct aj_cli *cli, const char *arg)
+{
+  size_t len = strcspn (arg + 2, "="), used = 0;
+  int n = 0;
+  char list[2048] = "";
+  if (cli->longopts == NULL || strncmp (arg, "--", 2) != 0 || len == 0)
+    return;
+  for (const struct option *o = cli->longopts; o->name; o++)
+    if (strncmp (o->name, arg + 2, len) == 0 && used < sizeof list)
+      {
+        n++;
+        used += (size_t) snprintf (list + used, sizeof list - used, " '--%s'", o->name);
+      }
+  if (n > 1)
+    aj_cli_usage_error (cli, "option '%.*s' is ambiguous; possibilities:%s", (int) len + 2,
+                        arg, list);
 }
 
 static void
@@ -216,6 +275,7 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
   switch (c)
     {
     case AJ_OPT_HELP:
+      check_stdout_at_exit (cli);
       usage (AJ_EXIT_OK);
       return 1;
     case AJ_OPT_VERSION:
@@ -320,6 +380,7 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
         /* getopt_long's way of saying that a flag was given a value */
         aj_cli_usage_error (cli, "option '%.*s' takes no value", (int) strcspn (argv[optind - 1], "="),
                             argv[optind - 1]);
+      ambiguous_option (cli, argv[optind - 1]);
       aj_cli_usage_error (cli, "unrecognized option '%s'", argv[optind - 1]);
     default:
       if (c >= AJ_OPT_PARAM && c < AJ_OPT_PARAM + NPARAM_OPTIONS)

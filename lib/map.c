@@ -1,6 +1,7 @@
 /* map.c: metrics over a 2-D parameter grid, computed in parallel and
    handed back row by row in grid order. */
 #include <config.h>
+#include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,11 +50,13 @@ static int
 parse_number (const char *s, size_t len, double *v)
 {
   char buf[64], *end;
-  if (len == 0 || len >= sizeof buf)
+  if (len == 0 || len >= sizeof buf || isspace ((unsigned char) *s))   /* strtod would skip it */
     return 0;
   memcpy (buf, s, len);
   buf[len] = '\0';
+  aj__numeric locale = aj__c_numeric ();
   *v = strtod (buf, &end);
+  aj__host_numeric (locale);
   return *end == '\0' && isfinite (*v);
 }
 
@@ -85,7 +88,7 @@ aj_axis_parse (const char *spec, aj_axis *axis, const char **why)
   if (!parse_number (field[1], len[1], &a.min) || !parse_number (field[2], len[2], &a.max))
     return axis_fail (why, "MIN and MAX must be finite numbers", AJ_ESYNTAX);
   char nbuf[32], *end;
-  if (len[3] == 0 || len[3] >= sizeof nbuf)
+  if (len[3] == 0 || len[3] >= sizeof nbuf || isspace ((unsigned char) *field[3]))
     return axis_fail (why, "N must be a whole number >= 1", AJ_ESYNTAX);
   memcpy (nbuf, field[3], len[3]);
   nbuf[len[3]] = '\0';
@@ -129,7 +132,13 @@ aj_axis_value (const aj_axis *a, size_t i)
   if (i + 1 >= a->n)
     return a->max;
   double u = (double) i / (double) (a->n - 1);
-  return a->log ? a->min * pow (a->max / a->min, u) : a->min + (a->max - a->min) * u;
+  if (!a->log)
+    return a->min + (a->max - a->min) * u;
+  double ratio = a->max / a->min;
+  if (isfinite (ratio))
+    return a->min * pow (ratio, u);
+  /* Over 308 decades the ratio overflows: step in logarithms instead. */
+  return exp (log (a->min) + (log (a->max) - log (a->min)) * u);
 }
 
 /* ------------------------------------------------------------------ spec */
@@ -282,7 +291,9 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
       v[AJ_METRIC_THD] = st.thd;
       v[AJ_METRIC_EXT] = st.ext;
       v[AJ_METRIC_FL] = st.fl;
-      v[AJ_METRIC_NL_RATIO] = st.p2p / v[AJ_METRIC_LIN_P2P];
+      /* No linear motion to compare with (no drive reaches the linear
+         model: amplitude 0, mu_j 0, gating at zero activation): undefined. */
+      v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st.p2p / v[AJ_METRIC_LIN_P2P] : NAN;
     }
   if (wants (m, AJ_METRIC_WN, AJ_METRIC_SETTLING_TIME))
     {

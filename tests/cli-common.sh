@@ -97,6 +97,46 @@ for args in "--points 0" "--points 1.5" "--points -3" "--points 99999999999" "--
     "aj-bode $args: exit 2, one line, no output"
 done
 
+# strtod and strtol skip leading white space: it is refused as a trailing
+# space is, in every number parser; a leading '+' is accepted.
+refused () {  # refused TOOL ARGS...: exit 2 with one line
+  run "$@"
+  ok $(( status != 2 || $(wc -l < "$TMP/err") != 1 )) "$*: refused (exit 2)"
+}
+refused aj-linear --inertia " 0.1"
+refused aj-linear --inertia "0.1 "
+refused aj-linear --inertia "	0.1"
+refused aj-bode --points " 3"
+refused aj-sim --rtol " 1e-3"
+refused aj-dimless --mass " 1"
+refused aj-map --shard " 1/2" --x eta_p:1:2:2 --y freq:1:2:2
+refused aj-map --x "eta_p: 1:2:2" --y freq:1:2:2
+refused aj-map --x "eta_p:1:2: 2" --y freq:1:2:2
+run aj-linear --inertia +0.1
+ok $status "a leading '+' is accepted"
+
+# An underflow (strtod's ERANGE with a subnormal or zero) is a finite number
+# for the range check to judge; only an overflow is not finite.
+run aj-linear --eta-p 1e-320
+ok $(( status || ! $(grep -c '^# eta_p = 9.99989e-321$' "$TMP/out") )) "--eta-p 1e-320: a subnormal, accepted"
+run aj-dimless --mass 1e-320
+ok $status "aj-dimless --mass 1e-320: accepted"
+run aj-linear --inertia 1e-400
+grep -q "invalid value '1e-400' (expected a finite number > 0)" "$TMP/err"
+ok $(( $? || status != 2 )) "--inertia 1e-400 rounds to 0: refused by the range"
+
+# getopt_long accepts a unique prefix of a long option; a prefix of several
+# is called ambiguous, with the candidates.
+for tool in $TOOLS aj-map; do
+  run "$tool" --eta 5
+  grep -q "^$tool: option '--eta' is ambiguous; possibilities: .*'--eta-a' '--eta-fl'" "$TMP/err"
+  ok $(( $? || status != 2 )) "$tool --eta: ambiguous, with the candidates"
+done
+run aj-linear --iner 0.2
+ok $(( status || ! $(grep -c '^# inertia = 0.2$' "$TMP/out") )) "a unique prefix (--iner) is accepted"
+run aj-dimless --mas 2
+ok $status "aj-dimless: a unique prefix (--mas) is accepted"
+
 # -o replaces the file only on success, and a bad directory is an I/O error.
 echo old > "$TMP/kept"
 run aj-bode --inertia 0 -o "$TMP/kept"
@@ -113,6 +153,15 @@ if [ -w /dev/full ]; then
     st=$?
     [ $st = 1 ] && grep -q 'No space left on device' "$TMP/err"
     ok $? "$cmd: a write error (/dev/full) is exit 1, and says why"
+  done
+  # --help and --version too, as coreutils' close_stdout makes it.
+  for tool in $TOOLS aj-map aj-dimless; do
+    for opt in --help --version; do
+      "$BIN/$tool" $opt > /dev/full 2> "$TMP/err"
+      st=$?
+      [ $st = 1 ] && grep -q "^$tool: write error" "$TMP/err"
+      ok $? "$tool $opt > /dev/full: exit 1, and says so"
+    done
   done
 else
   skip "a write error (/dev/full) is exit 1" "no /dev/full"
