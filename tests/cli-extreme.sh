@@ -35,8 +35,10 @@ timed () {
 check () {   # check DESCRIPTION: a run ended well
   if [ $status = 0 ]; then
     case $tool in
-      aj-linear) finite_kv "$TMP/out" "bandwidth resonance_freq resonance_peak rho_db" \
-                 && { [ "$(key "$TMP/out" rho_db)" != nan ] || [ "$(key "$TMP/out" p_rigid_deg)" = 0 ]; } ;;
+      aj-linear) finite_kv "$TMP/out" "bandwidth resonance_freq resonance_peak resonance_peak_deg rho_db peak_time" \
+                 && { [ "$(key "$TMP/out" rho_db)" != nan ] || [ "$(key "$TMP/out" p_rigid_deg)" = 0 ]; } \
+                 && { [ "$(key "$TMP/out" peak_time)" != nan ] \
+                      || awk -v z="$(key "$TMP/out" zeta)" 'BEGIN { exit !(z >= 1) }'; } ;;
       aj-relax) finite_kv "$TMP/out" "" ;;
       aj-sweep) finite_rows "$TMP/out" 2 12 \
                 && { ! grep -v '^#' "$TMP/out" | awk '$2 == "nan"' | grep -q . || grep -q ': f = ' "$TMP/err"; } ;;
