@@ -11,7 +11,7 @@ lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
 	lib/status.c lib/params.c lib/dimensional.c lib/drive.c lib/model.c lib/equilibrium.c \
 	lib/linear.c lib/spectrum.c lib/response.c \
-	lib/sim.h lib/simulate.c lib/steady.c lib/relax.c lib/map.c
+	lib/sim.h lib/simulate.c lib/steady.c lib/relax.c lib/window.h lib/window.c lib/map.c
 lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_libasymjoint_la_LDFLAGS = -version-info 0:0:0 -no-undefined $(OPENMP_CFLAGS) \
@@ -32,7 +32,9 @@ bin_aj_relax_SOURCES = bin/aj-relax.c
 bin_aj_dimless_SOURCES = bin/aj-dimless.c
 bin_aj_map_SOURCES = bin/aj-map.c bin/map-merge.c bin/map-merge.h
 if HAVE_MPI
-bin_aj_map_SOURCES += bin/map-mpi.c bin/map-mpi.h
+# rank 0 orders rows with the library's window (its aj__ symbols are not
+# exported, so the tool compiles its own copy)
+bin_aj_map_SOURCES += bin/map-mpi.c bin/map-mpi.h lib/window.c lib/window.h
 bin_aj_map_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
 bin_aj_map_LDADD = $(LDADD) $(MPI_LIBS)
 endif
@@ -47,7 +49,7 @@ tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
-	tests/t-relax tests/t-map tests/t-shooting tests/t-dimless
+	tests/t-relax tests/t-map tests/t-shooting tests/t-dimless tests/t-window
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -61,6 +63,10 @@ tests_t_relax_LDADD = $(TEST_LDADD)
 tests_t_map_LDADD = $(TEST_LDADD)
 tests_t_shooting_LDADD = $(TEST_LDADD)
 tests_t_dimless_LDADD = $(TEST_LDADD)
+# the window's aj__ functions are not exported: the test compiles its own
+tests_t_window_SOURCES = tests/t-window.c lib/window.c lib/window.h
+tests_t_window_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
+tests_t_window_LDADD = tests/libtap.a $(OPENMP_CFLAGS)
 examples_minimal_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
 
 # ------------------------------------------------------------- fuzz targets
@@ -108,7 +114,7 @@ fuzz-smoke: $(fuzz_targets)
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
-	tests/cli-resume.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
+	tests/cli-resume.sh tests/cli-threads.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
 	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
 TESTS = $(lib_tests) $(shell_tests)

@@ -11,6 +11,7 @@
 #include <mpi.h>
 #include <gsl/gsl_errno.h>
 #include "map-mpi.h"
+#include "window.h"
 
 enum { TAG_RESULT = 1, TAG_ROW = 2 };
 
@@ -111,6 +112,28 @@ aj_map_mpi_work (const aj_map_spec *m, const aj_params *base)
   return 0;
 }
 
+/* Rank 0's rows done but not yet written, in the window's slots. */
+typedef struct
+{
+  const aj_map_spec *m;
+  aj_map_row_fn fn;
+  void *data;
+  double *slots, *xs;           /* window * message_len; nx */
+  int *status;                  /* nx */
+} manage_state;
+
+static int
+write_slot (size_t row, size_t slot, void *data)
+{
+  manage_state *ms = data;
+  const aj_map_spec *m = ms->m;
+  double *s = ms->slots + slot * message_len (m);
+  size_t iy = m->row_first + row * m->row_step;
+  for (size_t i = 0; i < m->x.n; i++)
+    ms->status[i] = (int) s[1 + i];
+  return ms->fn (iy, ms->xs, aj_axis_value (&m->y, iy), s + 1 + m->x.n, ms->status, ms->data);
+}
+
 int
 aj_map_mpi_manage (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn,
                    void *data)
@@ -123,19 +146,17 @@ aj_map_mpi_manage (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn
   /* Rows done but not yet written wait in a window; a worker asking for a
      row beyond it waits, so memory stays bounded whatever the costs. */
   size_t window = 4 * workers, len = message_len (m);
-  double *slots = malloc (window * len * sizeof *slots);
-  int *full = calloc (window, sizeof *full), *status = malloc (nx * sizeof *status);
+  manage_state ms = { m, fn, data, malloc (window * len * sizeof (double)),
+                      malloc (nx * sizeof (double)), malloc (nx * sizeof (int)) };
   int *waiting = malloc (workers * sizeof *waiting);
-  double *xs = malloc (nx * sizeof *xs), *msg = malloc (len * sizeof *msg);
-  if (!slots || !full || !status || !waiting || !xs || !msg)
-    {
-      free (slots), free (full), free (status), free (waiting), free (xs), free (msg);
-      aj_map_mpi_abort (1);
-    }
+  double *msg = malloc (len * sizeof *msg);
+  aj__window win;
+  int win_failed = aj__window_init (&win, nrows, 1, window, write_slot, &ms);
+  if (!ms.slots || !ms.xs || !ms.status || !waiting || !msg || win_failed)
+    aj_map_mpi_abort (1);
   for (size_t i = 0; i < nx; i++)
-    xs[i] = aj_axis_value (&m->x, i);
-  size_t next = 0, emitted = 0, nwaiting = 0, released = 0;
-  int stop = 0;
+    ms.xs[i] = aj_axis_value (&m->x, i);
+  size_t nwaiting = 0, released = 0;
   while (released < workers)
     {
       int flag = 0;
@@ -153,38 +174,32 @@ aj_map_mpi_manage (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn
       if (msg[0] >= 0)
         {
           size_t r = ((size_t) msg[0] - m->row_first) / m->row_step;
-          memcpy (slots + (r % window) * len, msg, len * sizeof *msg);
-          full[r % window] = 1;
-        }
-      while (!stop && emitted < nrows && full[emitted % window])
-        {
-          double *s = slots + (emitted % window) * len;
-          size_t iy = m->row_first + emitted * m->row_step;
-          for (size_t i = 0; i < nx; i++)
-            status[i] = (int) s[1 + i];
-          stop = fn (iy, xs, aj_axis_value (&m->y, iy), s + 1 + nx, status, data);
-          full[emitted % window] = 0;
-          emitted++;
+          memcpy (ms.slots + (r % window) * len, msg, len * sizeof *msg);
+          aj__window_done (&win, r);
         }
       waiting[nwaiting++] = st.MPI_SOURCE;
       /* Answer the waiting workers: a row inside the window, or done. */
       size_t keep = 0;
       for (size_t w = 0; w < nwaiting; w++)
         {
+          size_t r, part;
           long row = -1;
-          if (!stop && next < nrows && next >= emitted + window)
+          int got = aj__window_try_take (&win, &r, &part);
+          if (got == 0)
             {
               waiting[keep++] = waiting[w];
               continue;
             }
-          if (!stop && next < nrows)
-            row = (long) (m->row_first + next++ * m->row_step);
+          if (got > 0)
+            row = (long) (m->row_first + r * m->row_step);
           else
             released++;
           MPI_Send (&row, 1, MPI_LONG, waiting[w], TAG_ROW, MPI_COMM_WORLD);
         }
       nwaiting = keep;
     }
-  free (slots), free (full), free (status), free (waiting), free (xs), free (msg);
+  int stop = aj__window_status (&win);
+  aj__window_free (&win);
+  free (ms.slots), free (ms.xs), free (ms.status), free (waiting), free (msg);
   return stop;
 }

@@ -655,8 +655,8 @@ int aj_map_params (const aj_map_spec *m, const aj_params *base, size_t ix,
 /* How many rows the spec selects. */
 size_t aj_map_rows (const aj_map_spec *m);
 
-/* Called once per row of the grid (fixed y, x varying), in grid order, from
-   one thread: X[ix], Y, VALUES[ix * nmetrics + k] and STATUS[ix] (AJ_OK, or
+/* Called once per row of the grid (fixed y, x varying), in grid order, one
+   call at a time (from whichever thread completed the row): X[ix], Y, VALUES[ix * nmetrics + k] and STATUS[ix] (AJ_OK, or
    why that point failed: its values are NaN).  A non-zero return stops the
    map and is returned. */
 typedef int (*aj_map_row_fn) (size_t iy, const double x[], double y,

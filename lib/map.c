@@ -9,6 +9,7 @@
 #include <omp.h>
 #endif
 #include "internal.h"
+#include "window.h"
 
 const char *const aj_metric_names[] = { "p2p", "bias", "amp1", "phase1", "thd", "ext",
   "fl", "nl_ratio", "relax", "lin_p2p", "rho", "regime", "floquet", "periods", "evals", NULL };
@@ -303,54 +304,22 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
 typedef struct
 {
   const aj_map_spec *m;
-  const aj_params *base;
   aj_map_row_fn fn;
   void *data;
-  size_t nx, ny, window;       /* ny: rows to compute; window: rows held */
+  size_t nx;
   size_t first, step;          /* local row r is grid row first + r * step */
-  double *values, *xs;         /* window * nx * nmetrics; nx */
-  int *status, *done;          /* window * nx */
-  size_t emitted;              /* rows handed out */
-  int stop;                    /* a non-zero from FN, or an allocation failure */
+  double *values, *xs;         /* slots * nx * nmetrics; nx */
+  int *status;                 /* slots * nx */
 } grid;
 
-/* Hand out every complete row at the front of the window (one thread). */
-static void
-emit_rows (grid *g)
+/* The window's emit: hand row ROW, complete in SLOT, to the caller's FN. */
+static int
+emit_row (size_t row, size_t slot, void *data)
 {
-  for (;;)
-    {
-      size_t row, slot;
-      int stop;
-#pragma omp atomic read seq_cst
-      row = g->emitted;
-#pragma omp atomic read seq_cst
-      stop = g->stop;
-      if (row >= g->ny || stop)
-        return;
-      slot = row % g->window;
-      for (size_t ix = 0; ix < g->nx; ix++)
-        {
-          int d;
-#pragma omp atomic read seq_cst
-          d = g->done[slot * g->nx + ix];
-          if (!d)
-            return;
-        }
-      size_t iy = g->first + row * g->step;
-      int rc = g->fn (iy, g->xs, aj_axis_value (&g->m->y, iy),
-                      g->values + slot * g->nx * g->m->nmetrics, g->status + slot * g->nx,
-                      g->data);
-      for (size_t ix = 0; ix < g->nx; ix++)
-        g->done[slot * g->nx + ix] = 0;
-      if (rc)
-        {
-#pragma omp atomic write seq_cst
-          g->stop = rc;
-        }
-#pragma omp atomic write seq_cst
-      g->emitted = row + 1;
-    }
+  grid *g = data;
+  size_t iy = g->first + row * g->step;
+  return g->fn (iy, g->xs, aj_axis_value (&g->m->y, iy),
+                g->values + slot * g->nx * g->m->nmetrics, g->status + slot * g->nx, g->data);
 }
 
 size_t
@@ -374,19 +343,21 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
   size_t nrows = aj_map_rows (m);
   if (nrows == 0)
     return AJ_OK;
-  grid g = { .m = m, .base = base, .fn = fn, .data = data, .nx = m->x.n, .ny = nrows,
-             .first = m->row_first, .step = m->row_step };
-  g.window = WINDOW_ROWS + 1;
-  if (g.window > g.ny)
-    g.window = g.ny;
-  size_t slots = g.window * g.nx, total = g.nx * g.ny, next = 0;
-  g.values = malloc (slots * m->nmetrics * sizeof *g.values);
+  grid g = { .m = m, .fn = fn, .data = data, .nx = m->x.n, .first = m->row_first,
+             .step = m->row_step };
+  size_t slots = WINDOW_ROWS + 1;
+  if (slots > nrows)
+    slots = nrows;
+  aj__window win;
+  g.values = malloc (slots * g.nx * m->nmetrics * sizeof *g.values);
   g.xs = malloc (g.nx * sizeof *g.xs);
-  g.status = malloc (slots * sizeof *g.status);
-  g.done = calloc (slots, sizeof *g.done);
-  if (!g.values || !g.xs || !g.status || !g.done)
+  g.status = malloc (slots * g.nx * sizeof *g.status);
+  int win_failed = aj__window_init (&win, nrows, g.nx, slots, emit_row, &g);
+  if (!g.values || !g.xs || !g.status || win_failed)
     {
-      free (g.values), free (g.xs), free (g.status), free (g.done);
+      free (g.values), free (g.xs), free (g.status);
+      if (!win_failed)
+        aj__window_free (&win);
       AJ_FAIL (GSL_ENOMEM);
     }
   for (size_t ix = 0; ix < g.nx; ix++)
@@ -401,47 +372,16 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
 #endif
 #pragma omp parallel num_threads (threads)
   {
-    int leader = 1;
-#ifdef _OPENMP
-    leader = omp_get_thread_num () == 0;
-#endif
     point_ws w;
     int ws_status = point_ws_alloc (&w, m, base);
+    size_t row, ix;
     if (ws_status)
+      aj__window_stop (&win, ws_status);
+    while (!ws_status && aj__window_take (&win, &row, &ix))
       {
-#pragma omp atomic write seq_cst
-        g.stop = ws_status;
-      }
-    for (;;)
-      {
-        size_t i, emitted;
-        int stop;
-#pragma omp atomic capture seq_cst
-        i = next++;
-        if (i >= total)
-          break;
-        size_t row = i / g.nx, slot = (row % g.window) * g.nx + i % g.nx;
-        /* Wait for the window to reach this row: the leader hands rows out
-           meanwhile, the others yield. */
-        for (;;)
-          {
-#pragma omp atomic read seq_cst
-            emitted = g.emitted;
-#pragma omp atomic read seq_cst
-            stop = g.stop;
-            if (stop || row < emitted + g.window)
-              break;
-            if (leader)
-              emit_rows (&g);
-            else
-              {
-#pragma omp taskyield
-              }
-          }
-        if (stop)
-          break;
+        size_t slot = (row % slots) * g.nx + ix;
         aj_params p;
-        int st = aj_map_params (m, base, i % g.nx, g.first + row * g.step, &p);
+        int st = aj_map_params (m, base, ix, g.first + row * g.step, &p);
         double *out = g.values + slot * m->nmetrics;
         if (!st)
           st = eval_point (&w, m, &p, out);
@@ -449,18 +389,13 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
           for (size_t k = 0; k < m->nmetrics; k++)
             out[k] = NAN;
         g.status[slot] = st;
-#pragma omp atomic write seq_cst
-        g.done[slot] = 1;
-        if (leader)
-          emit_rows (&g);
+        aj__window_done (&win, row);
       }
     if (!ws_status)
       point_ws_free (&w);
-#pragma omp barrier
-    if (leader)
-      emit_rows (&g);
   }
-  status = g.stop;
-  free (g.values), free (g.xs), free (g.status), free (g.done);
+  status = aj__window_status (&win);
+  aj__window_free (&win);
+  free (g.values), free (g.xs), free (g.status);
   return status;
 }
