@@ -289,6 +289,7 @@ main (int argc, char **argv)
   m.eta_eff = cli.eta_eff;
   m.relax = cli.relax;
   m.sim = cli.sim;
+  m.sim.cancel = aj_cli_stop_flag ();   /* a signal ends a point mid-way */
   m.steady.max_periods = cli.max_periods;
   m.steady.tol = cli.steady_tol;
   m.steady.nharm = cli.harmonics;
@@ -349,6 +350,8 @@ main (int argc, char **argv)
 #endif
   if (rs.signal)
     aj_cli_interrupted (&cli, rs.signal);
+  if (status == AJ_EINTERRUPTED)  /* inside a point: its row is not written */
+    aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
   if (status == WRITE_FAILED)
     return aj_cli_finish (&cli);  /* says why, exit 1 */
   if (status)

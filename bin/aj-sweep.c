@@ -110,6 +110,7 @@ main (int argc, char **argv)
   aj_cli_steady_options (&cli, &p, &so);
   so.floquet = 1;
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
+  cli.sim.cancel = aj_cli_stop_flag ();   /* a signal ends a point mid-way */
   aj_sim *sim = aj_sim_alloc (&p, &cli.sim);
   aj_steady_ws *ws = aj_steady_ws_alloc (so.samples);
   aj_harmonic lin_h[AJ_MAX_HARMONICS + 1];
@@ -156,6 +157,8 @@ main (int argc, char **argv)
         status = aj_sim_reset (sim, 0, y0);
       if (!status)
         status = aj_steady_state (sim, ws, &so, &st);
+      if (status == AJ_EINTERRUPTED)  /* no result: the row is not written */
+        aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
       if (!status && st.unstable)
         status = AJ_EUNSTABLE;
       if (status)

@@ -427,6 +427,12 @@ on_signal (int sig)
   stop_signal = sig;
 }
 
+const volatile sig_atomic_t *
+aj_cli_stop_flag (void)
+{
+  return &stop_signal;
+}
+
 /* Read FILE.part for --resume without holding it (a 10^6-point map's is
    tens of MB): its first HEAD_LEN bytes into HEAD_SEEN, then the offset just
    past the last complete record (LINES newlines each) and their count;

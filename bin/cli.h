@@ -214,6 +214,9 @@ int aj_cli_end_record (struct aj_cli *cli);
 /* Stop after a signal: close the output, say where the finished rows are,
    and die of the signal. */
 void aj_cli_interrupted (struct aj_cli *cli, int sig) __attribute__ ((noreturn));
+/* The flag those signals set (their number, else 0), for the library's
+   cancel hooks (aj_sim_options.cancel): a point stops within a step. */
+const volatile sig_atomic_t *aj_cli_stop_flag (void);
 
 /* Close the output (renaming -o's temporary into place) and return the exit
    status: 0, or 1 after a write error. */

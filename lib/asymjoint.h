@@ -15,6 +15,7 @@
 #ifndef ASYMJOINT_H
 #define ASYMJOINT_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <gsl/gsl_complex.h>
@@ -37,6 +38,7 @@ enum
   AJ_ESPIN,       /* no steady state: the joint spins through full turns */
   AJ_ENORELAX,    /* the joint never relaxed within the time cap */
   AJ_EUNSTABLE,   /* the periodic orbit found is unstable, not the attractor */
+  AJ_EINTERRUPTED,/* stopped by the caller's cancel flag (aj_sim_options) */
   AJ_ELAST
 };
 
@@ -386,6 +388,12 @@ typedef struct
                                frequency (at most an 8th of the period) */
   unsigned long max_steps;  /* steps allowed after each reset (5e6) */
   double max_time;          /* simulated time allowed after each reset (1e7) */
+  const volatile sig_atomic_t *cancel;
+                            /* NULL (default), or a flag read before every
+                               step (a signal handler's, say): once it is
+                               non-zero, whatever is integrating returns
+                               AJ_EINTERRUPTED (a steady state, a
+                               relaxation, a map point) */
 } aj_sim_options;
 
 void aj_sim_options_default (aj_sim_options *o);
@@ -667,7 +675,9 @@ typedef int (*aj_map_row_fn) (size_t iy, const double x[], double y,
    its own workspaces; rows are handed to FN in order as soon as they are
    complete, and at most a few rows are held in memory.  Only the rows the
    spec selects are computed (shards, resumed runs, MPI workers); FN gets
-   their grid index IY. */
+   their grid index IY.  With m->sim.cancel set, a point interrupted by it
+   is not handed to FN (neither is its row nor any row after it) and the
+   map returns AJ_EINTERRUPTED. */
 int aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void *data);
 
 #ifdef __cplusplus

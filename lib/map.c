@@ -385,6 +385,12 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
         double *out = g.values + slot * m->nmetrics;
         if (!st)
           st = eval_point (&w, m, &p, out);
+        /* An interrupted point is no result: the run stops before its row. */
+        if (st == AJ_EINTERRUPTED)
+          {
+            aj__window_stop (&win, st);
+            break;
+          }
         if (st && st != AJ_EUNSTABLE)
           for (size_t k = 0; k < m->nmetrics; k++)
             out[k] = NAN;

@@ -47,7 +47,8 @@ void
 aj_sim_options_default (aj_sim_options *o)
 {
   *o = (aj_sim_options) { .stepper = AJ_STEPPER_AUTO, .rtol = 1e-10, .atol = 1e-12,
-                          .h0 = 0, .hmax = 0, .max_steps = 5000000, .max_time = 1e7 };
+                          .h0 = 0, .hmax = 0, .max_steps = 5000000, .max_time = 1e7,
+                          .cancel = NULL };
 }
 
 int
@@ -480,6 +481,8 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
     {
       if (s->stats.steps >= s->o.max_steps)
         AJ_FAIL (GSL_EMAXITER);
+      if (s->o.cancel && *s->o.cancel)
+        AJ_FAIL (AJ_EINTERRUPTED);
       aj_sim_segment seg;
       if (obs != NULL)
         {
@@ -665,6 +668,8 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
     {
       if (s->stats.steps >= s->o.max_steps)
         AJ_FAIL (GSL_EMAXITER);
+      if (s->o.cancel && *s->o.cancel)
+        AJ_FAIL (AJ_EINTERRUPTED);
       status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->var, &t, fmin (t_end, kink), &h, z);
       if (status != GSL_SUCCESS)
         AJ_FAIL (status);

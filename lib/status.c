@@ -25,6 +25,8 @@ aj_strerror (int status)
       return "the periodic orbit found is unstable (a Floquet multiplier outside the unit circle)";
     case AJ_ETIMECAP:
       return "simulated-time cap reached";
+    case AJ_EINTERRUPTED:
+      return "interrupted";
     default:
       return gsl_strerror (status);
     }

@@ -3,10 +3,26 @@
    steady-state measurement (amplitude, phase, p2p, harmonics), caps. */
 #include <config.h>
 #include <math.h>
+#include <signal.h>
+#include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include "asymjoint.h"
 #include "tap.h"
+
+/* The cancel flag, as a signal handler would set it: here after 5 steps. */
+static volatile sig_atomic_t cancelled;
+
+static int
+cancel_after_5 (aj_sim *s, const aj_sim_segment *seg, void *data)
+{
+  (void) seg, (void) data;
+  aj_sim_stats st;
+  aj_sim_stats_get (s, &st);
+  if (st.steps == 5)
+    cancelled = 15;
+  return 0;
+}
 
 /* x'' + 2 zeta w0 x' + w0^2 x = F sin (w t + phi) */
 typedef struct { double w0, zeta, F, w, phi; } oscillator;
@@ -74,7 +90,7 @@ implicit_dense_output (void)
 int
 main (void)
 {
-  plan (22);
+  plan (26);
   aj_sim_options so;
   aj_sim_options_default (&so);
   so.rtol = 1e-12, so.atol = 1e-14;
@@ -173,6 +189,26 @@ main (void)
   aj_sim_reset (s, 0, z0);
   ok (aj_sim_run (s, 100, NULL, NULL) == AJ_ETIMECAP, "time cap: AJ_ETIMECAP");
   aj_sim_free (s);
+
+  /* The cancel flag: read before every step, in every integration. */
+  aj_sim_options_default (&so);
+  so.cancel = &cancelled;
+  s = aj_sim_alloc_system (&sys, &so);
+  aj_sim_reset (s, 0, z0);
+  aj_sim_stats cost;
+  int rc = aj_sim_run (s, 100, cancel_after_5, NULL);
+  aj_sim_stats_get (s, &cost);
+  ok (rc == AJ_EINTERRUPTED && cost.steps == 5, "cancel: AJ_EINTERRUPTED before step 6 (%lu steps)",
+      cost.steps);
+  ok (strcmp (aj_strerror (AJ_EINTERRUPTED), "interrupted") == 0, "AJ_EINTERRUPTED: \"interrupted\"");
+  o.method = AJ_STEADY_INTEGRATE;
+  aj_sim_reset (s, 0, z0);
+  ok (aj_steady_state (s, ws, &o, &out) == AJ_EINTERRUPTED, "a steady state is interrupted");
+  o.method = AJ_STEADY_SHOOTING;
+  aj_sim_reset (s, 0, z0);
+  ok (aj_steady_state (s, ws, &o, &out) == AJ_EINTERRUPTED, "so is shooting (the period map)");
+  aj_sim_free (s);
+  cancelled = 0;
 
   gsl_odeiv2_system nojac = { osc_rhs, NULL, 2, &forced };
   aj_sim_options_default (&so);
