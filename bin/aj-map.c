@@ -42,7 +42,9 @@ usage (int status)
           "                       phase1_deg thd ext_deg fl_deg nl_ratio relax\n"
           "                       lin_p2p_deg rho_db regime floquet periods evals\n"
           "                       (periods, evals: the cost of the steady state)\n"
-          "      --threads N      threads, 0 for all cores (0)\n"
+          "      --threads N      threads, 1 to 4096, or 0 for as many as OpenMP\n"
+          "                       offers (OMP_NUM_THREADS, else the cores),\n"
+          "                       capped at 4096 too (0)\n"
           "      --start orbit|rest   start each steady state on the linear orbit\n"
           "                       (orbit) or at rest at theta* (rest)\n"
           "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
@@ -241,7 +243,8 @@ main (int argc, char **argv)
         case OPT_X: parse_axis ("--x", optarg, &m.x); have_x = 1; break;
         case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
         case OPT_METRIC: parse_metrics (optarg, &m); break;
-        case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
+        case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0,
+                                                        AJ_MAP_THREADS_MAX); break;
         case OPT_START:
           {
             static const char *const starts[] = { "orbit", "rest", NULL };

@@ -646,11 +646,17 @@ typedef struct
   aj_sim_options sim;
   aj_steady_options steady;      /* freq, phase and reference are taken
                                     from each point's parameters */
-  int threads;                   /* 0: as many as OpenMP offers */
+  int threads;                   /* 0: as many as OpenMP offers; either way
+                                    at most AJ_MAP_THREADS_MAX, and at most
+                                    one per point */
   size_t row_first, row_step;    /* the rows (y indices) to compute: row_first,
                                     row_first + row_step, ... (0 and 1: all) */
   size_t row_count;              /* at most this many of them (0: no limit) */
 } aj_map_spec;
+
+/* The most threads aj_map_run starts, whatever aj_map_spec.threads or
+   OMP_NUM_THREADS ask for. */
+#define AJ_MAP_THREADS_MAX 4096
 
 /* Defaults for every field but the axes and metrics. */
 void aj_map_spec_default (aj_map_spec *m);

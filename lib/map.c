@@ -370,6 +370,12 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
 #else
   threads = 1;
 #endif
+  /* One cap for both (OMP_NUM_THREADS can ask for more threads than the
+     runtime can start: 100000 crashed it), and no thread without a point. */
+  if (threads > AJ_MAP_THREADS_MAX)
+    threads = AJ_MAP_THREADS_MAX;
+  if ((size_t) threads > nrows * g.nx)
+    threads = (int) (nrows * g.nx);
 #pragma omp parallel num_threads (threads)
   {
     point_ws w;
