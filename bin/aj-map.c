@@ -41,7 +41,12 @@ usage (int status)
           "                       evals (p2p); columns p2p_deg bias_deg amp1_deg\n"
           "                       phase1_deg thd ext_deg fl_deg nl_ratio relax\n"
           "                       lin_p2p_deg rho_db regime floquet periods evals\n"
-          "                       (periods, evals: the cost of the steady state)\n"
+          "                       (periods, evals: the cost of the steady state);\n"
+          "                       the linear summary (as aj-linear): wn zeta dc_gain\n"
+          "                       bandwidth resonance_freq resonance_peak overshoot\n"
+          "                       settling_time, columns wn zeta dc_gain_deg\n"
+          "                       bandwidth resonance_freq resonance_peak_deg\n"
+          "                       overshoot settling_time\n"
           "      --threads N      threads, 1 to 4096, or 0 for as many as OpenMP\n"
           "                       offers (OMP_NUM_THREADS, else the cores),\n"
           "                       capped at 4096 too (0)\n"
@@ -63,6 +68,7 @@ usage (int status)
   aj_cli_help_steady (stdout);
   aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
+  aj_cli_help_table (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -89,7 +95,8 @@ parse_metrics (const char *arg, aj_map_spec *m)
       if (k < 0)
         aj_cli_usage_error (&cli, "--metric: unknown metric '%s' (expected p2p bias amp1 "
                             "phase1 thd ext fl nl_ratio relax lin_p2p rho regime floquet "
-                            "periods evals)", tok);
+                            "periods evals wn zeta dc_gain bandwidth resonance_freq resonance_peak "
+                            "overshoot settling_time)", tok);
       for (size_t j = 0; j < m->nmetrics; j++)
         if (m->metrics[j] == (aj_metric) k)
           aj_cli_usage_error (&cli, "--metric: '%s' is listed twice", tok);
@@ -150,7 +157,7 @@ write_row (size_t iy, const double x[], double y, const double values[],
     {
       if (status[ix])
         {
-          fprintf (stderr, "%s: %s = %g, %s = %g: %s\n", cli.prog, aj_axis_names[m->x.param],
+          aj_cli_warn (&cli, "%s = %g, %s = %g: %s", aj_axis_names[m->x.param],
                    x[ix], aj_axis_names[m->y.param], y, aj_strerror (status[ix]));
           rs->failed = status[ix];
         }
@@ -203,7 +210,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_TABLE_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
     AJ_CLI_RECORD_LONGOPTS,
     { "x", required_argument, NULL, OPT_X },
     { "y", required_argument, NULL, OPT_Y },
@@ -282,6 +289,9 @@ main (int argc, char **argv)
       if (strcmp (name, "eta_eff") == 0 && cli.eta_option)
         aj_cli_usage_error (&cli, "the axis eta_eff conflicts with %s", cli.eta_option);
     }
+  if (shard_n && cli.header_row)
+    aj_cli_usage_error (&cli, "--shard writes the '#' header that --merge joins; "
+                        "it cannot be used with --header-row");
   if (shard_n && cli.csv)
     aj_cli_usage_error (&cli, "--shard needs the '#' header that --merge checks; "
                         "it cannot be used with --csv");
@@ -344,6 +354,7 @@ main (int argc, char **argv)
                         m.x.n * (20 * (2 + m.nmetrics + si_columns) + 1) + 1, 0);
   m.row_first += cli.records_done * m.row_step;   /* --resume: the rows left */
   row_state rs = { &m, 0, 0, 0, aj_map_rows (&m) };
+  cli.progress_unit = m.x.n;     /* progress in points, a row at a time */
 #ifdef HAVE_MPI
   status = ranks > 1 ? aj_map_mpi_manage (&m, &cli.p, write_row, &rs)
                      : aj_map_run (&m, &cli.p, write_row, &rs);

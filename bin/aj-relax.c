@@ -26,6 +26,7 @@ usage (int status)
           "not relaxed by --max-time is a failure (exit 1).\n\n", cli.prog);
   aj_cli_help_relax (stdout);
   aj_cli_help_sim (stdout);
+  aj_cli_help_kv (stdout);
   aj_cli_help_common (stdout);
   exit (AJ_EXIT_OK);
 }
@@ -34,7 +35,7 @@ int
 main (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
+    AJ_CLI_LONGOPTS, AJ_CLI_KV_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
     { NULL, 0, NULL, 0 }
   };
   int c;
@@ -56,10 +57,7 @@ main (int argc, char **argv)
   aj_relax_result res;
   int status = aj_relax_run (sim, &cli.p, &ro, &res);
   if (status == AJ_ENORELAX)
-    {
-      fprintf (stderr, "%s: never relaxed within --max-time %g\n", cli.prog, ro.max_time);
-      exit (AJ_EXIT_FAIL);
-    }
+    aj_cli_error (&cli, AJ_EXIT_FAIL, 0, "never relaxed within --max-time %g", ro.max_time);
   if (status)
     aj_cli_die (&cli, status, "relaxing");
   aj_sim_free (sim);
