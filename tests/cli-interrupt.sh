@@ -8,7 +8,7 @@
 # right-hand sides, a few seconds (row 0, eta_a = 1, is instant); aj-sweep
 # (Floquet multipliers too) takes as long at eta_a = 1e11.
 MAP="--x mu_m:1:1:1 --y eta_a:1:1e12:2 --freq 1 --stepper rk8pd --metric p2p,evals --threads 1"
-SWEEP="--points 2 --fmin 1 --fmax 1.5 --eta-a 1e11 --stepper rk8pd"
+SWEEP="--points 1 --fmin 1 --fmax 1 --eta-a 1e11 --stepper rk8pd"
 BOUND=2         # seconds from the signal to the exit
 
 now () { date +%s.%N; }
@@ -54,15 +54,14 @@ ok $? "aj-map: --resume gives the uninterrupted file byte for byte"
 
 "$BIN/aj-sweep" $SWEEP -o "$TMP/sweep-ref" 2> /dev/null
 ok $? "aj-sweep reference"
-# after the first row (interrupted before it, --resume writes the header
-# twice today: a bug of the record code, not of this)
-slow_term aj-sweep "$TMP/sweep" 1 $SWEEP
+# inside the first (and only) point: FILE.part is the header alone
+slow_term aj-sweep "$TMP/sweep" 0 $SWEEP
 [ $status -eq 143 ]
 ok $? "aj-sweep: SIGTERM in the slow point: exit 128 + 15 ($status)"
 awk -v t="$took" -v b=$BOUND 'BEGIN { exit !(t <= b) }'
 ok $? "aj-sweep: ended $took s after the signal (at most $BOUND)"
-[ "$(grep -vc '^#' "$TMP/sweep.part")" -eq 1 ] && ! grep -q nan "$TMP/sweep.part"
-ok $? "aj-sweep: FILE.part holds row 0, nothing of the interrupted point"
+[ "$(grep -vc '^#' "$TMP/sweep.part")" -eq 0 ]
+ok $? "aj-sweep: FILE.part holds the header, nothing of the interrupted point"
 "$BIN/aj-sweep" $SWEEP -o "$TMP/sweep" --resume 2> /dev/null && cmp -s "$TMP/sweep" "$TMP/sweep-ref"
 ok $? "aj-sweep: --resume gives the uninterrupted file byte for byte"
 
