@@ -47,7 +47,9 @@ usage (int status)
           "                       settling_time, columns wn zeta dc_gain_deg\n"
           "                       bandwidth resonance_freq resonance_peak_deg\n"
           "                       overshoot settling_time\n"
-          "      --threads N      threads, 0 for all cores (0)\n"
+          "      --threads N      threads, 1 to 4096, or 0 for as many as OpenMP\n"
+          "                       offers (OMP_NUM_THREADS, else the cores),\n"
+          "                       capped at 4096 too (0)\n"
           "      --start orbit|rest   start each steady state on the linear orbit\n"
           "                       (orbit) or at rest at theta* (rest)\n"
           "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
@@ -249,7 +251,8 @@ main (int argc, char **argv)
         case OPT_X: parse_axis ("--x", optarg, &m.x); have_x = 1; break;
         case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
         case OPT_METRIC: parse_metrics (optarg, &m); break;
-        case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
+        case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0,
+                                                        AJ_MAP_THREADS_MAX); break;
         case OPT_START:
           {
             static const char *const starts[] = { "orbit", "rest", NULL };
@@ -300,6 +303,7 @@ main (int argc, char **argv)
   m.eta_eff = cli.eta_eff;
   m.relax = cli.relax;
   m.sim = cli.sim;
+  m.sim.cancel = aj_cli_stop_flag ();   /* a signal ends a point mid-way */
   m.steady.max_periods = cli.max_periods;
   m.steady.tol = cli.steady_tol;
   m.steady.nharm = cli.harmonics;
@@ -361,6 +365,8 @@ main (int argc, char **argv)
 #endif
   if (rs.signal)
     aj_cli_interrupted (&cli, rs.signal);
+  if (status == AJ_EINTERRUPTED)  /* inside a point: its row is not written */
+    aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
   if (status == WRITE_FAILED)
     return aj_cli_finish (&cli);  /* says why, exit 1 */
   if (status)
