@@ -40,7 +40,7 @@ usage (int status)
           "                       %d more points resolve a resonance peak\n"
           "      --input drive|fl|ext   transfer function to report (drive)\n\n",
           cli.prog, RESONANCE_POINTS + 1);
-  aj_cli_help_common (stdout);
+  aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
 
@@ -85,32 +85,44 @@ frequency_grid (const aj_linear *lin, double fr, double fmin, double fmax, long 
   return f;
 }
 
+static double freq_min = NAN, freq_max = NAN;
+static long points = 200;
+static int input = INPUT_DRIVE;
+
+static int
+option (int c, const char *arg)
+{
+  switch (c)
+    {
+    case OPT_FMIN: freq_min = aj_cli_positive (&cli, "--fmin", arg); return 1;
+    case OPT_FMAX: freq_max = aj_cli_positive (&cli, "--fmax", arg); return 1;
+    case OPT_POINTS: points = aj_cli_count (&cli, "--points", arg, 1, 10000000); return 1;
+    case OPT_INPUT: input = aj_cli_choice (&cli, "--input", arg, input_names); return 1;
+    default: return 0;
+    }
+}
+
+/* Header keys that are results, not settings. */
+static const struct aj_cli_key result_keys[] = {
+  { "theta_star_deg", 0 }, { "p_rigid_deg", 0 }, { NULL, 0 }
+};
+
 int
 main (int argc, char **argv)
 {
+  /* The frequency is swept, and the phase moves nothing that is printed. */
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS,
+    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS,
+    AJ_CLI_OPPOINT_LONGOPTS, AJ_CLI_REGIME_LONGOPTS,
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },
     { "input", required_argument, NULL, OPT_INPUT },
     { NULL, 0, NULL, 0 }
   };
-  double fmin = NAN, fmax = NAN;
-  long points = 200;
-  int c, input = INPUT_DRIVE;
   aj_cli_init (&cli, "aj-bode");
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    switch (c)
-      {
-      case OPT_FMIN: fmin = aj_cli_positive (&cli, "--fmin", optarg); break;
-      case OPT_FMAX: fmax = aj_cli_positive (&cli, "--fmax", optarg); break;
-      case OPT_POINTS: points = aj_cli_count (&cli, "--points", optarg, 1, 10000000); break;
-      case OPT_INPUT: input = aj_cli_choice (&cli, "--input", optarg, input_names); break;
-      default:
-        if (!aj_cli_common (&cli, c, optarg, argv, usage))
-          usage (AJ_EXIT_USAGE);
-      }
+  cli.keys = result_keys;
+  aj_cli_options (&cli, argc, argv, longopts, option, usage);
   aj_cli_ready (&cli, argc, argv);
 
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
@@ -122,21 +134,29 @@ main (int argc, char **argv)
     aj_cli_die (&cli, status, "linearising");
   const aj_linear *lin = aj_response_linear (r);
 
-  int automatic = isnan (fmin) && isnan (fmax);
+  int given_fmin = !isnan (freq_min), given_fmax = !isnan (freq_max);
+  int automatic = !given_fmin && !given_fmax;
   double p0 = gsl_complex_abs (lin->pole[0]), p1 = gsl_complex_abs (lin->pole[1]);
-  if (isnan (fmin))
-    fmin = (p0 < p1 ? p0 : p1) / (2 * PI) / 10;
-  if (isnan (fmax))
-    fmax = points == 1 ? fmin : (p0 > p1 ? p0 : p1) / (2 * PI) * 10;
-  if (fmin > fmax)
-    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
+  if (isnan (freq_min))
+    freq_min = (p0 < p1 ? p0 : p1) / (2 * PI) / 10;
+  if (isnan (freq_max))
+    freq_max = points == 1 ? freq_min : (p0 > p1 ? p0 : p1) / (2 * PI) * 10;
+  if (freq_min > freq_max)
+    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", freq_min, freq_max);
 
   size_t n;
-  double *freq = frequency_grid (lin, summary.resonance_freq, fmin, fmax, points, automatic, &n);
+  double *freq = frequency_grid (lin, summary.resonance_freq, freq_min, freq_max, points, automatic, &n);
   if (freq == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
 
   aj_cli_header (&cli);
+  /* The grid as given: without --fmin and --fmax it follows from the
+     poles, which the parameters above fix. */
+  if (given_fmin)
+    aj_cli_comment (&cli, "fmin", "%.17g", freq_min);
+  if (given_fmax)
+    aj_cli_comment (&cli, "fmax", "%.17g", freq_max);
+  aj_cli_comment (&cli, "points", "%ld", points);
   aj_cli_comment (&cli, "input", "%s", input_names[input]);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", lin->theta_star * DEG);
   aj_cli_comment (&cli, "p_rigid_deg", "%.17g", aj_response_rigid_p2p (r) * DEG);

@@ -9,7 +9,7 @@
 #include <gsl/gsl_errno.h>
 #include "cli.h"
 
-enum { OPT_OPTS = AJ_CLI_TOOL, OPT_BASIS, OPT_BOTH, OPT_FIELD = AJ_CLI_TOOL + 64 };
+enum { OPT_OPTS = AJ_CLI_TOOL, OPT_BASIS, OPT_PARAMS_OUT, OPT_BOTH, OPT_FIELD = AJ_CLI_TOOL + 64 };
 
 /* Options that set a field of both muscles. */
 static const char *const both[] = { "kappa_max", "beta_max", "f_max", "l0", "l_min", NULL };
@@ -26,6 +26,14 @@ option_name (const char *field, char *buf, size_t size)
       *c = '-';
 }
 
+static double
+rod_moment (const aj_joint *joint)
+{
+  aj_joint rod = *joint;
+  rod.moment = NAN;
+  return aj_joint_moment (&rod);
+}
+
 static void
 usage (int status)
 {
@@ -36,8 +44,10 @@ usage (int status)
   printf ("Usage: %s [OPTION]...\n"
           "Turn a physical joint (SI units) into the model's dimensionless groups\n"
           "and print them as 'key value' lines: eta_fl eta_ext eta_p mu_j mu_m gamma\n"
-          "inertia lmin_fl lmin_ext tau_s.  With --opts, print them as options for\n"
-          "the other tools instead, e.g. aj-bode $(%s --opts --mass 0.3).\n"
+          "inertia lmin_fl lmin_ext tau_s.  With --params-out FILE, write them to\n"
+          "FILE as a parameter file for the other tools' --params:\n"
+          "  %s --mass 0.3 --params-out j.par && aj-bode --params j.par\n"
+          "(a bad input writes no FILE and exits 2, so '&&' stops there).\n"
           "Every value has a default (a knee-like joint, see aj-dimless(1)), so\n"
           "give only what you know.\n\n"
           "Joint (defaults in parentheses):\n", cli.prog, cli.prog);
@@ -61,7 +71,13 @@ usage (int status)
           "      --mu-j-basis sum|flexor   mu_j from both muscles' torque scales (sum,\n"
           "                       the paper's definition) or the flexor's alone (the\n"
           "                       one that makes the model's torque the SI torque)\n"
-          "      --opts           print the groups as options of the other tools\n"
+          "      --params-out FILE   write the groups to FILE as 'key = value' lines\n"
+          "                       (replaced only when the run succeeds)\n"
+          "      --opts           print the groups as options of the other tools, on\n"
+          "                       one line (in $(...) a failure goes unseen: prefer\n"
+          "                       --params-out)\n"
+          "      --params FILE    inputs from FILE, 'key = value' lines as this\n"
+          "                       tool's header writes them; options after it win\n"
           "  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
           "      --help           this help\n"
           "      --version        version\n"
@@ -69,13 +85,58 @@ usage (int status)
   exit (AJ_EXIT_OK);
 }
 
+static char names[32][40], both_names[8][40];
+static size_t nfields;
+static aj_joint j;
+static int opts;
+static const char *params_out;
+static aj_mu_j_basis basis = AJ_MU_J_SUM;
+
+/* FIELD from OPT's ARG, with the field's own range in the message. */
+static void
+set_field (const char *field, const char *opt, const char *arg)
+{
+  double v = aj_cli_double (&cli, opt, arg);
+  aj_joint zero = j;
+  if (aj_joint_set (&j, field, v) != AJ_OK)
+    aj_cli_usage_error (&cli, "%s: invalid value '%s' (expected a finite number %s)", opt, arg,
+                        aj_joint_set (&zero, field, 0) == AJ_OK ? ">= 0" : "> 0");
+}
+
+static int
+option (int c, const char *arg)
+{
+  if (c >= OPT_FIELD && c < OPT_FIELD + (int) nfields)
+    {
+      const char *name, *unit, *meaning;
+      aj_joint_field ((size_t) (c - OPT_FIELD), &name, &unit, &meaning);
+      set_field (name, names[c - OPT_FIELD], arg);
+    }
+  else if (c >= OPT_BOTH && c < OPT_BOTH + 5)
+    for (int m = 0; m < 2; m++)
+      {
+        char field[48];
+        snprintf (field, sizeof field, "%s_%s", both[c - OPT_BOTH], m ? "ext" : "fl");
+        set_field (field, both_names[c - OPT_BOTH], arg);
+      }
+  else if (c == OPT_OPTS)
+    opts = 1;
+  else if (c == OPT_PARAMS_OUT)
+    params_out = arg;
+  else if (c == OPT_BASIS)
+    basis = aj_cli_choice (&cli, "--mu-j-basis", arg, aj_mu_j_basis_names);
+  else
+    return 0;
+  return 1;
+}
+
 int
 main (int argc, char **argv)
 {
   enum { NF = 32 };
-  static char names[NF][40];
   struct option longopts[NF + 16];
-  size_t nfields = aj_joint_nfields (), n = 0;
+  size_t n = 0;
+  nfields = aj_joint_nfields ();
   for (size_t i = 0; i < nfields && i < NF; i++)
     {
       const char *name, *unit, *meaning;
@@ -83,55 +144,28 @@ main (int argc, char **argv)
       option_name (name, names[i], sizeof names[i]);
       longopts[n++] = (struct option) { names[i] + 2, required_argument, NULL, OPT_FIELD + (int) i };
     }
-  static char both_names[8][40];
   for (int b = 0; both[b]; b++)
     {
       option_name (both[b], both_names[b], sizeof both_names[b]);
       longopts[n++] = (struct option) { both_names[b] + 2, required_argument, NULL, OPT_BOTH + b };
     }
   longopts[n++] = (struct option) { "opts", no_argument, NULL, OPT_OPTS };
+  longopts[n++] = (struct option) { "params-out", required_argument, NULL, OPT_PARAMS_OUT };
   longopts[n++] = (struct option) { "mu-j-basis", required_argument, NULL, OPT_BASIS };
+  longopts[n++] = (struct option) { "params", required_argument, NULL, AJ_OPT_PARAMS };
   longopts[n++] = (struct option) { "output", required_argument, NULL, 'o' };
   longopts[n++] = (struct option) { "help", no_argument, NULL, AJ_OPT_HELP };
   longopts[n++] = (struct option) { "version", no_argument, NULL, AJ_OPT_VERSION };
   longopts[n] = (struct option) { NULL, 0, NULL, 0 };
 
-  aj_joint j;
   aj_joint_default (&j);
-  int c, opts = 0;
-  aj_mu_j_basis basis = AJ_MU_J_SUM;
   aj_cli_init (&cli, "aj-dimless");
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    {
-      if (c >= OPT_FIELD && c < OPT_FIELD + (int) nfields)
-        {
-          const char *name, *unit, *meaning;
-          aj_joint_field ((size_t) (c - OPT_FIELD), &name, &unit, &meaning);
-          double v = aj_cli_nonneg (&cli, names[c - OPT_FIELD], optarg);
-          if (aj_joint_set (&j, name, v) != AJ_OK)
-            aj_cli_usage_error (&cli, "%s: invalid value '%s' (expected a finite number > 0)",
-                                names[c - OPT_FIELD], optarg);
-        }
-      else if (c >= OPT_BOTH && c < OPT_BOTH + 5)
-        {
-          int b = c - OPT_BOTH;
-          char field[48];
-          double v = aj_cli_nonneg (&cli, both_names[b], optarg);
-          for (int m = 0; m < 2; m++)
-            {
-              snprintf (field, sizeof field, "%s_%s", both[b], m ? "ext" : "fl");
-              if (aj_joint_set (&j, field, v) != AJ_OK)
-                aj_cli_usage_error (&cli, "%s: invalid value '%s' (expected a finite number > 0)",
-                                    both_names[b], optarg);
-            }
-        }
-      else if (c == OPT_OPTS)
-        opts = 1;
-      else if (c == OPT_BASIS)
-        basis = aj_cli_choice (&cli, "--mu-j-basis", optarg, aj_mu_j_basis_names);
-      else if (!aj_cli_common (&cli, c, optarg, argv, usage))
-        usage (AJ_EXIT_USAGE);
-    }
+  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  if (params_out && (opts || cli.out_path))
+    aj_cli_usage_error (&cli, "--params-out writes its FILE alone (not with %s)",
+                        opts ? "--opts" : "-o");
+  if (params_out)
+    cli.out_path = params_out;
   const char *bad;
   if (aj_joint_check (&j, &bad) != AJ_OK)
     {
@@ -160,6 +194,23 @@ main (int argc, char **argv)
       fputc ('\n', cli.out);
       return aj_cli_finish (&cli);
     }
+  if (params_out)
+    {
+      /* The other tools' --params: their keys, no SI inputs. */
+      const char *key[] = { "eta_fl", "eta_ext", "eta_p", "mu_j", "mu_m", "gamma",
+                            "inertia", "lmin_fl", "lmin_ext", "tau_s" };
+      double v[] = { p.eta_fl, p.eta_ext, p.eta_p, p.mu_j, p.mu_m, p.gamma, p.inertia,
+                     p.lmin_fl, p.lmin_ext, j.tau };
+      fprintf (cli.out, "# %s (%s) %s: the joint's dimensionless groups\n", cli.prog,
+               PACKAGE_NAME, aj_version ());
+      for (size_t i = 0; i < sizeof v / sizeof *v; i++)
+        {
+          fprintf (cli.out, "%s = ", key[i]);
+          aj_fprint_exact (cli.out, v[i]);
+          fputc ('\n', cli.out);
+        }
+      return aj_cli_finish (&cli);
+    }
   fprintf (cli.out, "# %s (%s) %s\n", cli.prog, PACKAGE_NAME, aj_version ());
   for (size_t i = 0; i < nfields; i++)
     {
@@ -169,7 +220,9 @@ main (int argc, char **argv)
       aj_joint_get (&j, name, &v);
       fprintf (cli.out, "# %s = ", name);
       aj_fprint_exact (cli.out, isnan (v) ? aj_joint_moment (&j) : v);
-      fprintf (cli.out, " (%s%s)\n", unit, isnan (v) ? ", m l^2/3" : "");
+      /* the rod's moment, whether computed or given (as --params gives it) */
+      fprintf (cli.out, " (%s%s)\n", unit, strcmp (name, "moment") == 0
+               && aj_joint_moment (&j) == rod_moment (&j) ? ", m l^2/3" : "");
     }
   fprintf (cli.out, "# mu_j_basis = %s\n", aj_mu_j_basis_names[basis]);
   aj_cli_columns (&cli, "key value");

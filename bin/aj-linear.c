@@ -25,7 +25,7 @@ usage (int status)
           "rho_db regime regime_name.  wn is in rad per unit time; bandwidth and\n"
           "resonance_freq in cycles per unit time; mag, phase_deg, lin_p2p_deg,\n"
           "rho_db and regime are at --freq under the --drive.\n\n", cli.prog);
-  aj_cli_help_common (stdout);
+  aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
 
@@ -35,12 +35,14 @@ static const char *const regime_names[] = { "undefined", "pass-through",
 int
 main (int argc, char **argv)
 {
-  static const struct option longopts[] = { AJ_CLI_LONGOPTS, { NULL, 0, NULL, 0 } };
-  int c;
+  /* --freq sets where mag, rho and the regime are evaluated; the phase
+     moves nothing that aj-linear prints. */
+  static const struct option longopts[] = {
+    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS, AJ_CLI_FREQ_LONGOPTS,
+    AJ_CLI_OPPOINT_LONGOPTS, AJ_CLI_REGIME_LONGOPTS, { NULL, 0, NULL, 0 }
+  };
   aj_cli_init (&cli, "aj-linear");
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    if (!aj_cli_common (&cli, c, optarg, argv, usage))
-      usage (AJ_EXIT_USAGE);
+  aj_cli_options (&cli, argc, argv, longopts, NULL, usage);
   aj_cli_ready (&cli, argc, argv);
 
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);

@@ -14,7 +14,7 @@
 #define DEG AJ_CLI_DEG
 
 enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS, OPT_START, OPT_SHARD,
-       OPT_MERGE };
+       OPT_MERGE, OPT_RELAX_PASSIVE };
 
 static struct aj_cli cli;
 
@@ -58,10 +58,7 @@ usage (int status)
           "ranks as they finish and writes the output a single run writes.\n\n",
           cli.prog, cli.prog);
   aj_cli_help_records (stdout);
-  aj_cli_help_steady (stdout);
-  aj_cli_help_relax (stdout);
-  aj_cli_help_sim (stdout);
-  aj_cli_help_common (stdout);
+  aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
 
@@ -197,6 +194,45 @@ parse_shard (const char *arg, long *k, long *n)
     aj_cli_usage_error (&cli, "--shard: invalid value '%s' (expected K/N, 1 <= K <= N)", arg);
 }
 
+static const char *const starts[] = { "orbit", "rest", NULL };
+static aj_map_spec m;
+static int have_x, have_y, merge;
+static long shard_k = 1, shard_n = 0;  /* shard_n 0: no --shard */
+static const char *run_option;         /* an option that only a computing run takes */
+static int relax_passive = -1;         /* from a header's relax_passive, or -1 */
+static char **args;
+
+static int
+option (int c, const char *arg)
+{
+  if (c != 'o' && c != AJ_OPT_QUIET && c != OPT_MERGE && c != AJ_OPT_HELP
+      && c != AJ_OPT_VERSION && c != '?' && c != ':')
+    run_option = cli.params_where ? "--params" : args[optind - 1];
+  switch (c)
+    {
+    case OPT_X: parse_axis ("--x", arg, &m.x); have_x = 1; return 1;
+    case OPT_Y: parse_axis ("--y", arg, &m.y); have_y = 1; return 1;
+    case OPT_METRIC: parse_metrics (arg, &m); return 1;
+    case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", arg, 0, 4096); return 1;
+    case OPT_START: m.start_at_rest = aj_cli_choice (&cli, "--start", arg, starts); return 1;
+    case OPT_SHARD: parse_shard (arg, &shard_k, &shard_n); return 1;
+    case OPT_MERGE: merge = 1; return 1;
+    case OPT_RELAX_PASSIVE:
+      relax_passive = (int) aj_cli_count (&cli, "relax_passive", arg, 0, 1);
+      return 1;
+    case AJ_OPT_PARAM + 4:      /* --mu-j on the command line decides again */
+      if (!cli.params_where)
+        relax_passive = -1;
+      return 0;
+    default: return 0;
+    }
+}
+
+/* Header keys that are not options. */
+static const struct aj_cli_key header_keys[] = {
+  { "relax_passive", OPT_RELAX_PASSIVE }, { NULL, 0 }
+};
+
 int
 main (int argc, char **argv)
 {
@@ -212,10 +248,7 @@ main (int argc, char **argv)
     { "merge", no_argument, NULL, OPT_MERGE },
     { NULL, 0, NULL, 0 }
   };
-  aj_map_spec m;
-  int c, have_x = 0, have_y = 0, merge = 0, rank = 0, ranks = 1;
-  long shard_k = 1, shard_n = 0;   /* shard_n 0: no --shard */
-  const char *run_option = NULL;    /* an option that only a computing run takes */
+  int rank = 0, ranks = 1;
   aj_map_spec_default (&m);
   m.metrics[0] = AJ_METRIC_P2P;
   m.nmetrics = 1;
@@ -231,30 +264,9 @@ main (int argc, char **argv)
   if (rank > 0 && freopen ("/dev/null", "w", stderr) == NULL)
     return AJ_EXIT_FAIL;
 #endif
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    {
-      if (c != 'o' && c != AJ_OPT_QUIET && c != OPT_MERGE && c != AJ_OPT_HELP
-          && c != AJ_OPT_VERSION && c != '?' && c != ':')
-        run_option = argv[optind - 1];
-      switch (c)
-        {
-        case OPT_X: parse_axis ("--x", optarg, &m.x); have_x = 1; break;
-        case OPT_Y: parse_axis ("--y", optarg, &m.y); have_y = 1; break;
-        case OPT_METRIC: parse_metrics (optarg, &m); break;
-        case OPT_THREADS: m.threads = (int) aj_cli_count (&cli, "--threads", optarg, 0, 4096); break;
-        case OPT_START:
-          {
-            static const char *const starts[] = { "orbit", "rest", NULL };
-            m.start_at_rest = aj_cli_choice (&cli, "--start", optarg, starts);
-            break;
-          }
-        case OPT_SHARD: parse_shard (optarg, &shard_k, &shard_n); break;
-        case OPT_MERGE: merge = 1; break;
-        default:
-          if (!aj_cli_common (&cli, c, optarg, argv, usage))
-            usage (AJ_EXIT_USAGE);
-        }
-    }
+  cli.keys = header_keys;
+  args = argv;
+  aj_cli_options (&cli, argc, argv, longopts, option, usage);
   if (merge)
     {
       if (run_option)
@@ -293,8 +305,9 @@ main (int argc, char **argv)
   m.steady.tol = cli.steady_tol;
   m.steady.nharm = cli.harmonics;
   m.steady.method = cli.method;
-  m.relax_passive = !cli.mu_j_given && strcmp (aj_axis_names[m.x.param], "mu_j") != 0
-                    && strcmp (aj_axis_names[m.y.param], "mu_j") != 0;
+  m.relax_passive = relax_passive >= 0 ? relax_passive
+                    : !cli.mu_j_given && strcmp (aj_axis_names[m.x.param], "mu_j") != 0
+                      && strcmp (aj_axis_names[m.y.param], "mu_j") != 0;
   m.row_first = (size_t) shard_k - 1;
   m.row_step = shard_n ? (size_t) shard_n : 1;
 
@@ -303,10 +316,14 @@ main (int argc, char **argv)
   for (int a = 0; a < 2; a++)
     aj_cli_comment (&cli, a ? "y" : "x", "%s:%.17g:%.17g:%zu:%s", aj_axis_names[axes[a]->param],
                     axes[a]->min, axes[a]->max, axes[a]->n, axes[a]->log ? "log" : "lin");
-  if (wants_relax (&m))
-    aj_cli_comment (&cli, "relax", "theta_dev_deg %.17g, criterion %s, max_time %g, mu_j %s",
-                    m.relax.theta_dev * DEG, aj_relax_criterion_names[m.relax.criterion],
-                    m.relax.max_time, m.relax_passive ? "0" : "as given");
+  char metrics[512] = "";
+  for (size_t k = 0; k < m.nmetrics; k++)
+    snprintf (metrics + strlen (metrics), sizeof metrics - strlen (metrics), "%s%s",
+              k ? "," : "", aj_metric_names[m.metrics[k]]);
+  aj_cli_comment (&cli, "metric", "%s", metrics);
+  aj_cli_comment (&cli, "start", "%s", starts[m.start_at_rest]);
+  if (wants_relax (&m))         /* the relax metric's muscles: off (1) or as given */
+    aj_cli_comment (&cli, "relax_passive", "%d", m.relax_passive);
   if (shard_n)
     aj_cli_comment (&cli, "shard", "%ld/%ld", shard_k, shard_n);
   char names[512];

@@ -24,25 +24,23 @@ usage (int status)
           "are off (mu_j = 0, the paper's passive joint) unless --mu-j is given;\n"
           "then they act at the operating-point activation.  A joint that has\n"
           "not relaxed by --max-time is a failure (exit 1).\n\n", cli.prog);
-  aj_cli_help_relax (stdout);
-  aj_cli_help_sim (stdout);
-  aj_cli_help_common (stdout);
+  aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
 
 int
 main (int argc, char **argv)
 {
+  /* No drive and no regime: the joint is released at rest, its muscles
+     (with --mu-j) at the operating-point activations. */
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
+    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_OPPOINT_LONGOPTS,
+    AJ_CLI_QUIET_LONGOPTS, AJ_CLI_INTEGRATOR_LONGOPTS, AJ_CLI_RELAX_LONGOPTS,
     { NULL, 0, NULL, 0 }
   };
-  int c;
   aj_cli_init (&cli, "aj-relax");
   cli.simulates = 1;
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    if (!aj_cli_common (&cli, c, optarg, argv, usage))
-      usage (AJ_EXIT_USAGE);
+  aj_cli_options (&cli, argc, argv, longopts, NULL, usage);
   if (!cli.mu_j_given)
     cli.p.mu_j = 0;
   aj_cli_ready (&cli, argc, argv);
@@ -65,9 +63,6 @@ main (int argc, char **argv)
   aj_sim_free (sim);
 
   aj_cli_header (&cli);
-  aj_cli_comment (&cli, "theta_dev_deg", "%.17g", ro.theta_dev * DEG);
-  aj_cli_comment (&cli, "criterion", "%s", aj_relax_criterion_names[ro.criterion]);
-  aj_cli_comment (&cli, "max_time", "%g", ro.max_time);
   aj_cli_columns (&cli, "key value");
   aj_cli_kv (&cli, "tau_relax", res.tau_relax);
   aj_cli_kv (&cli, "tau_lin", res.tau_lin);

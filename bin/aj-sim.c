@@ -30,17 +30,41 @@ usage (int status)
           "      --omega0 DEG     initial angular velocity, degrees per unit time (0)\n"
           "      --steady         first reach the periodic steady state (as aj-sweep)\n"
           "                       and print from there\n\n", cli.prog);
-  aj_cli_help_steady (stdout);
-  aj_cli_help_sim (stdout);
-  aj_cli_help_common (stdout);
+  aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
+
+static double periods = 10, theta0 = NAN, omega0 = 0;
+static long samples = 100;
+static int steady = 0;
+
+static int
+option (int c, const char *arg)
+{
+  switch (c)
+    {
+    case OPT_PERIODS: periods = aj_cli_positive (&cli, "--periods", arg); return 1;
+    case OPT_SAMPLES: samples = aj_cli_count (&cli, "--samples-per-period", arg, 1, 1000000); return 1;
+    case OPT_THETA0: theta0 = aj_cli_angle (&cli, "--theta0", arg); return 1;
+    case OPT_OMEGA0: omega0 = aj_cli_angle (&cli, "--omega0", arg); return 1;
+    case OPT_STEADY: steady = 1; return 1;
+    default: return 0;
+    }
+}
+
+/* Header keys that are results, not settings. */
+static const struct aj_cli_key result_keys[] = {
+  { "periods_to_steady", 0 }, { "steps", 0 }, { "rhs_evals", 0 }, { NULL, 0 }
+};
 
 int
 main (int argc, char **argv)
 {
+  /* Everything but the regime thresholds: aj-sim prints no regime. */
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS, AJ_CLI_FREQ_LONGOPTS,
+    AJ_CLI_PHASE_LONGOPTS, AJ_CLI_OPPOINT_LONGOPTS, AJ_CLI_QUIET_LONGOPTS,
+    AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
     { "periods", required_argument, NULL, OPT_PERIODS },
     { "samples-per-period", required_argument, NULL, OPT_SAMPLES },
     { "theta0", required_argument, NULL, OPT_THETA0 },
@@ -48,24 +72,12 @@ main (int argc, char **argv)
     { "steady", no_argument, NULL, OPT_STEADY },
     { NULL, 0, NULL, 0 }
   };
-  double periods = 10, theta0 = NAN, omega0 = 0;
-  long samples = 100;
-  int c, steady = 0;
   aj_cli_init (&cli, "aj-sim");
   cli.simulates = 1;
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    switch (c)
-      {
-      case OPT_PERIODS: periods = aj_cli_positive (&cli, "--periods", optarg); break;
-      case OPT_SAMPLES: samples = aj_cli_count (&cli, "--samples-per-period", optarg, 1, 1000000); break;
-      case OPT_THETA0: theta0 = aj_cli_double (&cli, "--theta0", optarg) / DEG; break;
-      case OPT_OMEGA0: omega0 = aj_cli_double (&cli, "--omega0", optarg) / DEG; break;
-      case OPT_STEADY: steady = 1; break;
-      default:
-        if (!aj_cli_common (&cli, c, optarg, argv, usage))
-          usage (AJ_EXIT_USAGE);
-      }
+  cli.keys = result_keys;
+  aj_cli_options (&cli, argc, argv, longopts, option, usage);
   aj_cli_ready (&cli, argc, argv);
+  int theta0_given = !isnan (theta0);
   double total = periods * (double) samples;
   if (total > 1e8)
     aj_cli_usage_error (&cli, "--periods times --samples-per-period is %g rows, over 1e8", total);
@@ -125,8 +137,13 @@ main (int argc, char **argv)
   aj_sim_stats stats;
   aj_sim_stats_get (sim, &stats);
   aj_cli_header (&cli);
-  aj_cli_comment (&cli, "theta0_deg", "%.17g", theta0 * DEG);
-  aj_cli_comment (&cli, "omega0_deg", "%.17g", omega0 * DEG);
+  aj_cli_comment (&cli, "periods", "%.17g", periods);
+  aj_cli_comment (&cli, "samples_per_period", "%ld", samples);
+  /* Without --theta0 the run starts at theta*, which the parameters fix. */
+  if (theta0_given)
+    aj_cli_comment (&cli, "theta0_deg", "%.17g", aj_cli_degrees (theta0));
+  aj_cli_comment (&cli, "omega0_deg", "%.17g", aj_cli_degrees (omega0));
+  aj_cli_comment (&cli, "steady", "%d", steady);
   if (steady)
     aj_cli_comment (&cli, "periods_to_steady", "%lu", to_steady);
   aj_cli_comment (&cli, "steps", "%lu", stats.steps);

@@ -41,9 +41,7 @@ usage (int status)
           "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
           cli.prog);
   aj_cli_help_records (stdout);
-  aj_cli_help_steady (stdout);
-  aj_cli_help_sim (stdout);
-  aj_cli_help_common (stdout);
+  aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
 
@@ -75,32 +73,44 @@ resumed_phases (const char *text, double *phase, double *lin_phase)
     }
 }
 
+static double freq_min = 0.01, freq_max = 100;
+static long points = 41;
+
+static int
+option (int c, const char *arg)
+{
+  switch (c)
+    {
+    case OPT_FMIN: freq_min = aj_cli_positive (&cli, "--fmin", arg); return 1;
+    case OPT_FMAX: freq_max = aj_cli_positive (&cli, "--fmax", arg); return 1;
+    case OPT_POINTS: points = aj_cli_count (&cli, "--points", arg, 1, 1000000); return 1;
+    default: return 0;
+    }
+}
+
+/* Header keys that are results, not settings. */
+static const struct aj_cli_key result_keys[] = { { "theta_star_deg", 0 }, { NULL, 0 } };
+
 int
 main (int argc, char **argv)
 {
+  /* The frequency is swept: no --freq. */
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS, AJ_CLI_RECORD_LONGOPTS,
+    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS, AJ_CLI_PHASE_LONGOPTS,
+    AJ_CLI_OPPOINT_LONGOPTS, AJ_CLI_REGIME_LONGOPTS, AJ_CLI_QUIET_LONGOPTS,
+    AJ_CLI_STRICT_LONGOPTS, AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    AJ_CLI_RECORD_LONGOPTS,
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },
     { NULL, 0, NULL, 0 }
   };
-  double fmin = 0.01, fmax = 100;
-  long points = 41;
-  int c;
   aj_cli_init (&cli, "aj-sweep");
   cli.simulates = 1;
   cli.records = 1;
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    switch (c)
-      {
-      case OPT_FMIN: fmin = aj_cli_positive (&cli, "--fmin", optarg); break;
-      case OPT_FMAX: fmax = aj_cli_positive (&cli, "--fmax", optarg); break;
-      case OPT_POINTS: points = aj_cli_count (&cli, "--points", optarg, 1, 1000000); break;
-      default:
-        if (!aj_cli_common (&cli, c, optarg, argv, usage))
-          usage (AJ_EXIT_USAGE);
-      }
+  cli.keys = result_keys;
+  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  double fmin = freq_min, fmax = freq_max;
   if (points > 1 && fmin > fmax)
     aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
   aj_cli_ready (&cli, argc, argv);
@@ -123,6 +133,10 @@ main (int argc, char **argv)
   aj_steady_options_linear (&so, aj_response_linear (r));
 
   aj_cli_header (&cli);
+  /* The grid: a run resumed or replayed with another is a different run. */
+  aj_cli_comment (&cli, "fmin", "%.17g", fmin);
+  aj_cli_comment (&cli, "fmax", "%.17g", fmax);
+  aj_cli_comment (&cli, "points", "%ld", points);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
   /* With --tau the frequency in hertz follows, as a last column. */
   aj_cli_columns (&cli, isnan (cli.tau) ? "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg "

@@ -15,7 +15,7 @@
 #include "cli.h"
 
 
-/* The numeric parameter options, in the order of AJ_CLI_PARAM_OPTIONS. */
+/* The numeric parameter options, AJ_OPT_PARAM + i in cli.h. */
 static const struct
 {
   const char *option, *field;
@@ -61,6 +61,8 @@ aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
 {
   va_list ap;
   fprintf (stderr, "%s: ", cli->prog);
+  if (cli->params_where)
+    fprintf (stderr, "%s: ", cli->params_where);
   va_start (ap, fmt);
   vfprintf (stderr, fmt, ap);
   va_end (ap);
@@ -180,6 +182,36 @@ aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
   return i;
 }
 
+double
+aj_cli_degrees (double rad)
+{
+  return rad * 180 / 3.14159265358979323846;   /* as aj_params_fprint */
+}
+
+/* Degrees to radians, choosing among the nearest doubles the one whose
+   aj_cli_degrees is DEG again: DEG / (180/pi) alone misses in about one
+   case in five, and a header read back would then move by an ulp. */
+static double
+from_degrees (double deg)
+{
+  double x = deg / AJ_CLI_DEG, up = x, down = x;
+  for (int i = 0; i < 4 && aj_cli_degrees (x) != deg; i++)
+    {
+      up = nextafter (up, INFINITY), down = nextafter (down, -INFINITY);
+      if (aj_cli_degrees (up) == deg)
+        return up;
+      if (aj_cli_degrees (down) == deg)
+        return down;
+    }
+  return x;
+}
+
+double
+aj_cli_angle (struct aj_cli *cli, const char *opt, const char *arg)
+{
+  return from_degrees (aj_cli_double (cli, opt, arg));
+}
+
 static void
 set_param (struct aj_cli *cli, int index, const char *arg)
 {
@@ -189,11 +221,17 @@ set_param (struct aj_cli *cli, int index, const char *arg)
   if (!parse_double (arg, &v))
     bad_value (cli, opt, arg, aj_params_expect (field));
   if (param_options[index].degrees)
-    v /= AJ_CLI_DEG;
+    v = from_degrees (v);
   if (aj_params_set (&cli->p, field, v) != AJ_OK)
     bad_value (cli, opt, arg, aj_params_expect (field));
-  if (strncmp (field, "eta_", 4) == 0 && strcmp (field, "eta_p") != 0)
-    cli->eta_option = opt;
+  /* A parameter file's eta_fl and eta_ext are what its eta_eff made them;
+     an eta option after the file replaces the file's eta_eff. */
+  if (strncmp (field, "eta_", 4) == 0 && strcmp (field, "eta_p") != 0 && !cli->params_where)
+    {
+      cli->eta_option = opt;
+      if (cli->eta_eff_from_file)
+        cli->eta_eff = NAN, cli->eta_eff_from_file = 0;
+    }
   if (strcmp (field, "mu_j") == 0)
     cli->mu_j_given = 1;
 }
@@ -230,6 +268,9 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
         if (!parse_double (arg, &v) || v < 0)
           bad_value (cli, "--eta-eff", arg, "a finite number >= 0");
         cli->eta_eff = v;
+        cli->eta_eff_from_file = cli->params_where != NULL;
+        if (cli->params_where)
+          cli->eta_option = NULL;   /* the file's eta_eff replaces them */
         return 1;
       }
     case AJ_OPT_GEOMETRY:
@@ -282,7 +323,7 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
       cli->harmonics = aj_cli_count (cli, "--harmonics", arg, 1, AJ_MAX_HARMONICS);
       return 1;
     case AJ_OPT_THETA_DEV:
-      cli->relax.theta_dev = aj_cli_double (cli, "--theta-dev", arg) / AJ_CLI_DEG;
+      cli->relax.theta_dev = aj_cli_angle (cli, "--theta-dev", arg);
       if (cli->relax.theta_dev == 0)
         bad_value (cli, "--theta-dev", arg, "a non-zero angle");
       return 1;
@@ -310,6 +351,144 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
         }
       return 0;
     }
+}
+
+int
+aj_cli_has (const struct aj_cli *cli, const char *name)
+{
+  for (const struct option *o = cli->longopts; o && o->name; o++)
+    if (strcmp (o->name, name) == 0)
+      return 1;
+  return 0;
+}
+
+/* One option, from the command line or a parameter file. */
+static void
+dispatch (struct aj_cli *cli, int c, const char *arg, char **argv)
+{
+  if (c == AJ_OPT_PARAMS)
+    aj_cli_params (cli, arg);
+  else if (!(cli->option && cli->option (c, arg))
+           && !aj_cli_common (cli, c, arg, argv, cli->usage))
+    cli->usage (AJ_EXIT_USAGE);
+}
+
+void
+aj_cli_options (struct aj_cli *cli, int argc, char **argv, const struct option *longopts,
+                int (*option) (int c, const char *arg), void (*usage) (int status))
+{
+  int c;
+  cli->longopts = longopts;
+  cli->option = option;
+  cli->usage = usage;
+  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
+    dispatch (cli, c, optarg, argv);
+}
+
+/* Options that are not settings of a run: never in a parameter file. */
+static const char *const not_settings[] = {
+  "help", "version", "params", "output", "csv", "quiet", "strict", "resume", "merge",
+  "threads", "opts", "params-out", NULL
+};
+
+/* The option a parameter file's KEY names, or NULL. */
+static const struct option *
+key_option (const struct aj_cli *cli, const char *key)
+{
+  char name[64];
+  size_t n = strlen (key);
+  if (n >= sizeof name)
+    return NULL;
+  for (size_t i = 0; i <= n; i++)
+    name[i] = key[i] == '_' ? '-' : key[i];
+  for (int pass = 0; pass < 2; pass++)
+    {
+      if (aj_name_lookup (not_settings, name) >= 0)
+        return NULL;
+      for (const struct option *o = cli->longopts; o && o->name; o++)
+        if (strcmp (o->name, name) == 0)
+          return o;
+      /* theta_rest_deg is --theta-rest, tau_s --tau */
+      size_t len = strlen (name);
+      if (len > 4 && strcmp (name + len - 4, "-deg") == 0)
+        name[len - 4] = '\0';
+      else if (len > 2 && strcmp (name + len - 2, "-s") == 0)
+        name[len - 2] = '\0';
+      else
+        break;
+    }
+  return NULL;
+}
+
+static char *
+trim (char *s)
+{
+  while (*s == ' ' || *s == '\t')
+    s++;
+  size_t n = strlen (s);
+  while (n > 0 && strchr (" \t\r\n", s[n - 1]))
+    s[--n] = '\0';
+  return s;
+}
+
+void
+aj_cli_params (struct aj_cli *cli, const char *path)
+{
+  FILE *f = fopen (path, "r");
+  if (f == NULL)
+    aj_cli_usage_error (cli, "--params: %s: %s", path, strerror (errno));
+  char *line = NULL, where[512];
+  size_t size = 0;
+  int output = 0;               /* the file is a tool's output */
+  const char *outer = cli->params_where;
+  for (long number = 1; getline (&line, &size, f) != -1; number++)
+    {
+      snprintf (where, sizeof where, "%s:%ld", path, number);
+      cli->params_where = where;
+      if (number == 1)
+        output = line[0] == '#' && strstr (line, " (" PACKAGE_NAME ") ") != NULL;
+      int comment = line[0] == '#';
+      char *text = trim (line + comment), *eq = strchr (text, '=');
+      if (*text == '\0' || (comment && eq == NULL))
+        continue;
+      if (eq == NULL && output)
+        break;                  /* the data: the header is over */
+      if (eq == NULL)
+        aj_cli_usage_error (cli, "--params: expected 'key = value', not '%s'", text);
+      *eq = '\0';
+      char *key = trim (text), *value = trim (eq + 1), *note;
+      /* a trailing note in parentheses: aj-dimless's units */
+      size_t vlen = strlen (value);
+      if (vlen > 0 && value[vlen - 1] == ')' && (note = strstr (value, " (")) != NULL)
+        *note = '\0';
+      const struct option *o = key_option (cli, key);
+      int code = o ? o->val : -1;
+      for (const struct aj_cli_key *k = cli->keys; o == NULL && k && k->key; k++)
+        if (strcmp (k->key, key) == 0)
+          code = k->code;
+      if (code < 0)
+        aj_cli_usage_error (cli, "--params: unknown key '%s' (%s has no such setting)", key,
+                            cli->prog);
+      if (code == 0)
+        continue;               /* a result of the run that wrote the file */
+      if (o && o->has_arg == no_argument)
+        {
+          /* a flag: 1 gives it, 0 leaves it out */
+          if (strcmp (value, "1") != 0 && strcmp (value, "0") != 0)
+            aj_cli_usage_error (cli, "--params: %s: invalid value '%s' (expected 0 or 1)",
+                                key, value);
+          if (strcmp (value, "1") == 0)
+            dispatch (cli, code, NULL, NULL);
+        }
+      else
+        dispatch (cli, code, value, NULL);
+    }
+  int bad = ferror (f);
+  free (line);
+  fclose (f);
+  cli->params_where = outer;
+  if (bad)
+    aj_cli_usage_error (cli, "--params: reading %s failed", path);
 }
 
 /* An explicit stepper on a stiff joint: its steps are bound by stability
@@ -606,38 +785,101 @@ aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
   o->method = cli->method;
 }
 
-void
-aj_cli_help_sim (FILE *out)
+
+
+/* The common part of --help, one entry an option (NULL: a heading, shown
+   when an option below it is); the tool shows the entries it has. */
+static const struct
 {
-  fputs (
-"Simulation (GSL odeiv2):\n"
-"      --stepper NAME   auto (default), rk8pd, rkf45, rkck, rk4, rk2, rk4imp,\n"
-"                       rk2imp, rk1imp, bsimp, msadams, msbdf (implicit ones\n"
-"                       use the analytic Jacobian); auto: rk8pd, or bsimp\n"
-"                       when a drive period spans more than 5000 / max|pole|\n"
-"                       (the joint is stiff for the drive)\n"
-"      --accuracy DEG   accuracy wanted on p2p, degrees (1e-4): sets --rtol\n"
-"                       to DEG/2 in radians (at most 1e-3) and --atol to\n"
-"                       rtol/1000\n"
-"      --rtol X         relative tolerance per step, in (0, 1) (from --accuracy)\n"
-"      --atol X         absolute tolerance per step, >= 0 (from --accuracy)\n"
-"      --max-periods N  periods allowed to reach the steady state (20000)\n"
-"      --steady-tol X   period-to-period convergence, relative to the\n"
-"                       motion's peak-to-peak (1e-9; never tighter than rtol/2)\n"
-"      --harmonics K    harmonics measured, 1..64 (8)\n",
-         out);
-}
+  const char *option, *text;
+} help_lines[] = {
+  { NULL, "Steady state:\n" },
+  { "method", "      --method auto|integrate|shooting   integrate period after period, or\n"
+    "                       Newton on the period map with the monodromy matrix;\n"
+    "                       auto integrates two periods and shoots when their\n"
+    "                       contraction is slow (auto)\n" },
+  { NULL, "Relaxation (release from theta* + theta_dev with no drive; the muscles are\n"
+    "off, mu_j = 0, unless --mu-j is given):\n" },
+  { "theta-dev", "      --theta-dev DEG  initial deviation, non-zero; negative flexes (30)\n" },
+  { "criterion", "      --criterion first|settle   first time |theta - theta*| <= |theta_dev|/e,\n"
+    "                       or the last time it is above (first)\n" },
+  { "max-time", "      --max-time T     give up after T units of time (1e5)\n" },
+  { NULL, "Simulation (GSL odeiv2):\n" },
+  { "stepper", "      --stepper NAME   auto (default), rk8pd, rkf45, rkck, rk4, rk2, rk4imp,\n"
+    "                       rk2imp, rk1imp, bsimp, msadams, msbdf (implicit ones\n"
+    "                       use the analytic Jacobian); auto: rk8pd, or bsimp\n"
+    "                       when a drive period spans more than 5000 / max|pole|\n"
+    "                       (the joint is stiff for the drive)\n" },
+  { "accuracy", "      --accuracy DEG   accuracy wanted on p2p, degrees (1e-4): sets --rtol\n"
+    "                       to DEG/2 in radians (at most 1e-3) and --atol to\n"
+    "                       rtol/1000\n" },
+  { "rtol", "      --rtol X         relative tolerance per step, in (0, 1) (from --accuracy)\n" },
+  { "atol", "      --atol X         absolute tolerance per step, >= 0 (from --accuracy)\n" },
+  { "max-periods", "      --max-periods N  periods allowed to reach the steady state (20000)\n" },
+  { "steady-tol", "      --steady-tol X   period-to-period convergence, relative to the\n"
+    "                       motion's peak-to-peak (1e-9; never tighter than rtol/2)\n" },
+  { "harmonics", "      --harmonics K    harmonics measured, 1..64 (8)\n" },
+  { NULL, "Model (dimensionless):\n" },
+  { "eta-a", "      --eta-a X        both muscles' stiffness-to-damping ratio (1000)\n" },
+  { "eta-fl", "      --eta-fl X       flexor's eta_a (1000)\n" },
+  { "eta-ext", "      --eta-ext X      extensor's eta_a (1000)\n" },
+  { "eta-eff", "      --eta-eff X      fixed total capacity: eta_fl = eta_ext = 2X/(1+mu_m)\n" },
+  { "eta-p", "      --eta-p X        passive stiffness-to-damping ratio (1)\n" },
+  { "mu-j", "      --mu-j X         active-to-passive torque ratio (1)\n" },
+  { "mu-m", "      --mu-m X         extensor-to-flexor strength ratio, > 0 (1)\n" },
+  { "gamma", "      --gamma X        load (1)\n" },
+  { "inertia", "      --inertia X      moment of inertia J, > 0 (0.1)\n" },
+  { "lmin", "      --lmin X         both muscles' length at full activation, [0, 1) (0.5)\n" },
+  { "lmin-fl", "      --lmin-fl X      flexor's L_min (0.5)\n" },
+  { "lmin-ext", "      --lmin-ext X     extensor's L_min (0.5)\n" },
+  { "theta-rest", "      --theta-rest DEG rest angle in degrees (90)\n" },
+  { "geometry", "      --geometry excursion|printed   muscle lengths (excursion)\n" },
+  { "gating", "      --gating none|activation       sigma(A) factor on force (none)\n" },
+  { "gravity", "      --gravity hanging|printed      load gamma sin(theta - theta_rest) (hanging)\n" },
+  { NULL, "Drive:\n" },
+  { "drive", "      --drive alternating|cocontract|extensor|flexor   (alternating)\n" },
+  { "amplitude", "      --amplitude A    activation amplitude, >= 0 (1)\n" },
+  { "freq", "      --freq F         frequency, cycles per unit time, > 0 (1)\n" },
+  { "phase", "      --phase DEG      drive phase: s = sin(2 pi F t + phase) (0)\n" },
+  { "op-fl", "      --op-fl A        operating-point flexor activation (0)\n" },
+  { "op-ext", "      --op-ext A       operating-point extensor activation (0)\n" },
+  { "pass-db", "      --pass-db DB     regime I when rho >= DB (-3)\n" },
+  { "stop-db", "      --stop-db DB     regime III when rho <= DB (-20)\n" },
+  { NULL, "Output:\n" },
+  { "params", "      --params FILE    settings from FILE, 'key = value' lines as the\n"
+    "                       output's header writes them ('#' optional): replays\n"
+    "                       the run that wrote FILE; options after it override it\n" },
+  { "output", "  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n" },
+  { "tau", "      --tau S          seconds per unit time (aj-dimless prints it): add\n"
+    "                       frequencies in hertz and times in seconds, as last\n"
+    "                       columns or keys ending _hz and _s (inputs stay\n"
+    "                       dimensionless)\n" },
+  { "csv", "      --csv            comma-separated, column names as the first row\n" },
+  { "quiet", "      --quiet          no progress on stderr\n" },
+  { "strict", "      --strict         any failed point is an error (exit 1)\n" },
+  { "help", "      --help           this help\n" },
+  { "version", "      --version        version\n" },
+};
 
 void
-aj_cli_help_steady (FILE *out)
+aj_cli_help (const struct aj_cli *cli, FILE *out)
 {
-  fputs (
-"Steady state:\n"
-"      --method auto|integrate|shooting   integrate period after period, or\n"
-"                       Newton on the period map with the monodromy matrix;\n"
-"                       auto integrates two periods and shoots when their\n"
-"                       contraction is slow (auto)\n",
-         out);
+  size_t n = sizeof help_lines / sizeof help_lines[0];
+  for (size_t i = 0; i < n; i++)
+    {
+      if (help_lines[i].option)
+        {
+          if (aj_cli_has (cli, help_lines[i].option))
+            fputs (help_lines[i].text, out);
+          continue;
+        }
+      size_t j = i + 1;
+      while (j < n && help_lines[j].option && !aj_cli_has (cli, help_lines[j].option))
+        j++;
+      if (j < n && help_lines[j].option)
+        fputs (help_lines[i].text, out);
+    }
+  fputs ("Exit status: 0 ok, 1 numerical or I/O failure, 2 usage or bad parameter.\n", out);
 }
 
 void
@@ -654,18 +896,6 @@ aj_cli_help_records (FILE *out)
          out);
 }
 
-void
-aj_cli_help_relax (FILE *out)
-{
-  fputs (
-"Relaxation (release from theta* + theta_dev with no drive; the muscles are\n"
-"off, mu_j = 0, unless --mu-j is given):\n"
-"      --theta-dev DEG  initial deviation, non-zero; negative flexes (30)\n"
-"      --criterion first|settle   first time |theta - theta*| <= |theta_dev|/e,\n"
-"                       or the last time it is above (first)\n"
-"      --max-time T     give up after T units of time (1e5)\n",
-         out);
-}
 
 void
 aj_cli_progress (struct aj_cli *cli, size_t done, size_t total)
@@ -679,49 +909,17 @@ aj_cli_progress (struct aj_cli *cli, size_t done, size_t total)
   fflush (stderr);
 }
 
-void
-aj_cli_help_common (FILE *out)
+
+/* The option a header line "# key = ..." of aj_params_fprint sets. */
+static int
+header_key_used (const struct aj_cli *cli, const char *line, size_t len)
 {
-  fputs (
-"Model (MODEL.md section 1; dimensionless):\n"
-"      --eta-a X        both muscles' stiffness-to-damping ratio (1000)\n"
-"      --eta-fl X       flexor's eta_a (1000)\n"
-"      --eta-ext X      extensor's eta_a (1000)\n"
-"      --eta-eff X      fixed total capacity: eta_fl = eta_ext = 2X/(1+mu_m)\n"
-"      --eta-p X        passive stiffness-to-damping ratio (1)\n"
-"      --mu-j X         active-to-passive torque ratio (1)\n"
-"      --mu-m X         extensor-to-flexor strength ratio, > 0 (1)\n"
-"      --gamma X        load (1)\n"
-"      --inertia X      moment of inertia J, > 0 (0.1)\n"
-"      --lmin X         both muscles' length at full activation, [0, 1) (0.5)\n"
-"      --lmin-fl X      flexor's L_min (0.5)\n"
-"      --lmin-ext X     extensor's L_min (0.5)\n"
-"      --theta-rest DEG rest angle in degrees (90)\n"
-"      --geometry excursion|printed   muscle lengths (excursion)\n"
-"      --gating none|activation       sigma(A) factor on force (none)\n"
-"      --gravity hanging|printed      load gamma sin(theta - theta_rest) (hanging)\n"
-"Drive (MODEL.md section 3):\n"
-"      --drive alternating|cocontract|extensor|flexor   (alternating)\n"
-"      --amplitude A    activation amplitude, >= 0 (1)\n"
-"      --freq F         frequency, cycles per unit time, > 0 (1)\n"
-"      --phase DEG      drive phase: s = sin(2 pi F t + phase) (0)\n"
-"      --op-fl A        operating-point flexor activation (0)\n"
-"      --op-ext A       operating-point extensor activation (0)\n"
-"      --pass-db DB     regime I when rho >= DB (-3)\n"
-"      --stop-db DB     regime III when rho <= DB (-20)\n"
-"Output:\n"
-"  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
-"      --tau S          seconds per unit time (aj-dimless prints it): add\n"
-"                       frequencies in hertz and times in seconds, as last\n"
-"                       columns or keys ending _hz and _s (inputs stay\n"
-"                       dimensionless)\n"
-"      --csv            comma-separated, column names as the first row\n"
-"      --quiet          no progress on stderr\n"
-"      --strict         any failed point is an error (exit 1)\n"
-"      --help           this help\n"
-"      --version        version\n"
-"Exit status: 0 ok, 1 numerical or I/O failure, 2 usage or bad parameter.\n",
-         out);
+  char key[64];
+  const char *eq = memchr (line, '=', len);
+  if (len < 2 || line[0] != '#' || eq == NULL || (size_t) (eq - line) >= sizeof key + 2)
+    return 1;
+  snprintf (key, sizeof key, "%.*s", (int) (eq - line - 2), line + 2);
+  return key_option (cli, trim (key)) != NULL;
 }
 
 void
@@ -730,16 +928,41 @@ aj_cli_header (struct aj_cli *cli)
   if (cli->csv)
     return;
   fprintf (cli->out, "# %s (%s) %s\n", cli->prog, PACKAGE_NAME, aj_version ());
-  aj_params_fprint (cli->out, &cli->p);
+  /* The parameters the tool's options set, and only those: the header is
+     the run's identity, and --params reads it back. */
+  char *text = NULL;
+  size_t len = 0;
+  FILE *mem = open_memstream (&text, &len);
+  if (mem == NULL)
+    aj_cli_die (cli, GSL_ENOMEM, "allocating");
+  aj_params_fprint (mem, &cli->p);
+  if (fclose (mem) != 0)
+    aj_cli_die (cli, GSL_ENOMEM, "allocating");
+  for (char *line = text; line < text + len;)
+    {
+      char *end = memchr (line, '\n', (size_t) (text + len - line));
+      size_t n = end ? (size_t) (end - line) + 1 : (size_t) (text + len - line);
+      if (header_key_used (cli, line, n))
+        fwrite (line, 1, n, cli->out);
+      line += n;
+    }
+  free (text);
   if (!isnan (cli->tau))
     fprintf (cli->out, "# tau_s = %.17g\n", cli->tau);
   if (!isnan (cli->eta_eff))
     fprintf (cli->out, "# eta_eff = %.17g\n", cli->eta_eff);
-  if (cli->simulates)
-    fprintf (cli->out, "# stepper = %s\n# rtol = %g\n# atol = %g\n# max_periods = %lu\n"
-             "# steady_tol = %g\n# harmonics = %zu\n# method = %s\n",
-             aj_stepper_names[cli->sim.stepper], cli->sim.rtol, cli->sim.atol,
-             cli->max_periods, cli->steady_tol, cli->harmonics, aj_steady_method_names[cli->method]);
+  if (aj_cli_has (cli, "stepper"))
+    fprintf (cli->out, "# stepper = %s\n# rtol = %.17g\n# atol = %.17g\n",
+             aj_stepper_names[cli->sim.stepper], cli->sim.rtol, cli->sim.atol);
+  if (aj_cli_has (cli, "max-periods"))
+    fprintf (cli->out, "# max_periods = %lu\n# steady_tol = %.17g\n# harmonics = %zu\n",
+             cli->max_periods, cli->steady_tol, cli->harmonics);
+  if (aj_cli_has (cli, "method"))
+    fprintf (cli->out, "# method = %s\n", aj_steady_method_names[cli->method]);
+  if (aj_cli_has (cli, "theta-dev"))
+    fprintf (cli->out, "# theta_dev_deg = %.17g\n# criterion = %s\n# max_time = %.17g\n",
+             aj_cli_degrees (cli->relax.theta_dev),
+             aj_relax_criterion_names[cli->relax.criterion], cli->relax.max_time);
 }
 
 void

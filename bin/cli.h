@@ -19,11 +19,27 @@ enum
   AJ_OPT_STEPPER, AJ_OPT_RTOL, AJ_OPT_ATOL, AJ_OPT_MAX_PERIODS,
   AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS, AJ_OPT_THETA_DEV, AJ_OPT_CRITERION,
   AJ_OPT_MAX_TIME, AJ_OPT_METHOD, AJ_OPT_ACCURACY, AJ_OPT_RESUME, AJ_OPT_TAU,
+  AJ_OPT_PARAMS,
   AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
   AJ_CLI_TOOL = 512
 };
 
-#define AJ_CLI_PARAM_OPTIONS \
+/* Options are grouped by what they set; each tool lists the groups it
+   uses, and no other option is accepted (or written in its header). */
+#define AJ_CLI_OUTPUT_LONGOPTS \
+  { "help", no_argument, NULL, AJ_OPT_HELP }, \
+  { "version", no_argument, NULL, AJ_OPT_VERSION }, \
+  { "params", required_argument, NULL, AJ_OPT_PARAMS }, \
+  { "output", required_argument, NULL, 'o' }, \
+  { "csv", no_argument, NULL, AJ_OPT_CSV }, \
+  { "tau", required_argument, NULL, AJ_OPT_TAU }
+
+/* The joint itself: every tool with a model. */
+#define AJ_CLI_MODEL_LONGOPTS \
+  { "eta-eff", required_argument, NULL, AJ_OPT_ETA_EFF }, \
+  { "geometry", required_argument, NULL, AJ_OPT_GEOMETRY }, \
+  { "gating", required_argument, NULL, AJ_OPT_GATING }, \
+  { "gravity", required_argument, NULL, AJ_OPT_GRAVITY }, \
   { "eta-a", required_argument, NULL, AJ_OPT_PARAM + 0 }, \
   { "eta-fl", required_argument, NULL, AJ_OPT_PARAM + 1 }, \
   { "eta-ext", required_argument, NULL, AJ_OPT_PARAM + 2 }, \
@@ -35,40 +51,50 @@ enum
   { "lmin", required_argument, NULL, AJ_OPT_PARAM + 8 }, \
   { "lmin-fl", required_argument, NULL, AJ_OPT_PARAM + 9 }, \
   { "lmin-ext", required_argument, NULL, AJ_OPT_PARAM + 10 }, \
-  { "theta-rest", required_argument, NULL, AJ_OPT_PARAM + 11 }, \
-  { "amplitude", required_argument, NULL, AJ_OPT_PARAM + 12 }, \
-  { "freq", required_argument, NULL, AJ_OPT_PARAM + 13 }, \
-  { "phase", required_argument, NULL, AJ_OPT_PARAM + 14 }, \
+  { "theta-rest", required_argument, NULL, AJ_OPT_PARAM + 11 }
+
+/* The drive's kind and amplitude; its frequency and phase, for the tools
+   that do not sweep or ignore them. */
+#define AJ_CLI_DRIVE_LONGOPTS \
+  { "drive", required_argument, NULL, AJ_OPT_DRIVE }, \
+  { "amplitude", required_argument, NULL, AJ_OPT_PARAM + 12 }
+#define AJ_CLI_FREQ_LONGOPTS \
+  { "freq", required_argument, NULL, AJ_OPT_PARAM + 13 }
+#define AJ_CLI_PHASE_LONGOPTS \
+  { "phase", required_argument, NULL, AJ_OPT_PARAM + 14 }
+/* The constant activations the drive rides on (and the joint rests at). */
+#define AJ_CLI_OPPOINT_LONGOPTS \
   { "op-fl", required_argument, NULL, AJ_OPT_PARAM + 15 }, \
-  { "op-ext", required_argument, NULL, AJ_OPT_PARAM + 16 }, \
+  { "op-ext", required_argument, NULL, AJ_OPT_PARAM + 16 }
+/* The thresholds of the regime column. */
+#define AJ_CLI_REGIME_LONGOPTS \
   { "pass-db", required_argument, NULL, AJ_OPT_PARAM + 17 }, \
   { "stop-db", required_argument, NULL, AJ_OPT_PARAM + 18 }
+/* Progress and notes on stderr; failed points of a grid. */
+#define AJ_CLI_QUIET_LONGOPTS \
+  { "quiet", no_argument, NULL, AJ_OPT_QUIET }
+#define AJ_CLI_STRICT_LONGOPTS \
+  { "strict", no_argument, NULL, AJ_OPT_STRICT }
 
-/* Every tool with a model takes these. */
+/* All of the above (aj-map, whose axes reach every parameter; the fuzzer). */
 #define AJ_CLI_LONGOPTS \
-  { "help", no_argument, NULL, AJ_OPT_HELP }, \
-  { "version", no_argument, NULL, AJ_OPT_VERSION }, \
-  { "output", required_argument, NULL, 'o' }, \
-  { "csv", no_argument, NULL, AJ_OPT_CSV }, \
-  { "quiet", no_argument, NULL, AJ_OPT_QUIET }, \
-  { "strict", no_argument, NULL, AJ_OPT_STRICT }, \
-  { "eta-eff", required_argument, NULL, AJ_OPT_ETA_EFF }, \
-  { "geometry", required_argument, NULL, AJ_OPT_GEOMETRY }, \
-  { "gating", required_argument, NULL, AJ_OPT_GATING }, \
-  { "gravity", required_argument, NULL, AJ_OPT_GRAVITY }, \
-  { "drive", required_argument, NULL, AJ_OPT_DRIVE }, \
-  { "tau", required_argument, NULL, AJ_OPT_TAU }, \
-  AJ_CLI_PARAM_OPTIONS
+  AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS, \
+  AJ_CLI_FREQ_LONGOPTS, AJ_CLI_PHASE_LONGOPTS, AJ_CLI_OPPOINT_LONGOPTS, \
+  AJ_CLI_REGIME_LONGOPTS, AJ_CLI_QUIET_LONGOPTS, AJ_CLI_STRICT_LONGOPTS
 
-/* Tools that simulate take these too. */
-#define AJ_CLI_SIM_LONGOPTS \
+/* Tools that integrate take these. */
+#define AJ_CLI_INTEGRATOR_LONGOPTS \
   { "stepper", required_argument, NULL, AJ_OPT_STEPPER }, \
   { "rtol", required_argument, NULL, AJ_OPT_RTOL }, \
   { "atol", required_argument, NULL, AJ_OPT_ATOL }, \
+  { "accuracy", required_argument, NULL, AJ_OPT_ACCURACY }
+
+/* Tools that integrate to a periodic steady state take these too. */
+#define AJ_CLI_SIM_LONGOPTS \
+  AJ_CLI_INTEGRATOR_LONGOPTS, \
   { "max-periods", required_argument, NULL, AJ_OPT_MAX_PERIODS }, \
   { "steady-tol", required_argument, NULL, AJ_OPT_STEADY_TOL }, \
-  { "harmonics", required_argument, NULL, AJ_OPT_HARMONICS }, \
-  { "accuracy", required_argument, NULL, AJ_OPT_ACCURACY }
+  { "harmonics", required_argument, NULL, AJ_OPT_HARMONICS }
 
 /* Tools that find periodic steady states (aj-sweep, aj-map) take these. */
 #define AJ_CLI_STEADY_LONGOPTS \
@@ -91,9 +117,23 @@ enum
 /* getopt_long's short options; a leading ':' lets us word the errors. */
 #define AJ_CLI_SHORTOPTS ":o:"
 
+/* A header key that is not an option: a result (CODE 0, skipped by
+   --params) or a setting the tool's option function takes as CODE. */
+struct aj_cli_key
+{
+  const char *key;
+  int code;
+};
+
 struct aj_cli
 {
   const char *prog;          /* the tool's name, for messages */
+  const struct option *longopts;     /* the tool's options (aj_cli_options) */
+  int (*option) (int c, const char *arg);   /* its own, or 0 */
+  void (*usage) (int status);
+  const struct aj_cli_key *keys;     /* its other header keys, NULL-ended */
+  const char *params_where;  /* "FILE:LINE" while --params FILE is read */
+  int eta_eff_from_file;     /* eta_eff came from --params */
   aj_params p;               /* defaults, then what the options say */
   FILE *out;                 /* stdout, or the temporary behind -o */
   const char *out_path;      /* -o FILE, or NULL */
@@ -131,6 +171,27 @@ struct aj_cli
 /* Defaults, GSL's aborting error handler off. */
 void aj_cli_init (struct aj_cli *cli, const char *prog);
 
+/* Parse the command line: each option goes to OPTION (the tool's own; it
+   returns 0 for one it does not know), then to aj_cli_common; --params FILE
+   is read in its place, each "key = value" line given as the option KEY
+   names (see aj_cli_params).  LONGOPTS decide the tool's options, its --help
+   (aj_cli_help) and which parameters its header writes. */
+void aj_cli_options (struct aj_cli *cli, int argc, char **argv,
+                     const struct option *longopts,
+                     int (*option) (int c, const char *arg),
+                     void (*usage) (int status));
+/* Apply the parameter file PATH (--params): blank lines and '#' lines
+   without '=' are skipped; "key = value", with or without a leading '#',
+   is the option --KEY (underscores as dashes, a trailing _deg or _s
+   dropped when no option has the full name) given VALUE, or one of
+   cli->keys; in a tool's output (first line "# TOOL (asymjoint) ...") the
+   first data row ends the header.  Anything else, an unknown key, or an
+   option that is not a setting (-o, --params, --resume, ...) is a usage
+   error naming the file, the line and the key. */
+void aj_cli_params (struct aj_cli *cli, const char *path);
+/* The tool has the long option NAME. */
+int aj_cli_has (const struct aj_cli *cli, const char *name);
+
 /* Handle a common option C (returns 1), or return 0 if C is not one.
    --help calls USAGE (0); a getopt error ('?' or ':') is a usage error. */
 int aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
@@ -144,10 +205,9 @@ void aj_cli_ready (struct aj_cli *cli, int argc, char **argv);
    --max-periods, --steady-tol, --harmonics. */
 void aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
                             aj_steady_options *o);
-/* Print the simulation part of --help, and the relaxation part. */
-void aj_cli_help_sim (FILE *out);
-void aj_cli_help_steady (FILE *out);
-void aj_cli_help_relax (FILE *out);
+/* Print the common part of --help: the steady-state, relaxation,
+   simulation, model, drive and output options the tool has. */
+void aj_cli_help (const struct aj_cli *cli, FILE *out);
 void aj_cli_help_records (FILE *out);
 /* Progress on stderr when it is a terminal and --quiet is not given:
    "PROG: DONE/TOTAL", erased when DONE == TOTAL. */
@@ -159,6 +219,12 @@ double aj_cli_positive (struct aj_cli *cli, const char *opt, const char *arg);
 double aj_cli_nonneg (struct aj_cli *cli, const char *opt, const char *arg);
 long aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg,
                    long min, long max);
+/* An angle in degrees, in radians; the one whose header value
+   (aj_cli_degrees) is ARG's number when there is one, so that a header
+   read back with --params gives the same radians. */
+double aj_cli_angle (struct aj_cli *cli, const char *opt, const char *arg);
+/* Radians in degrees, as the header writes them. */
+double aj_cli_degrees (double rad);
 /* An enumeration by exact name, e.g. aj_drive_names. */
 int aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
                    const char *const names[]);
@@ -175,8 +241,6 @@ void aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
 /* "PROG: WHAT: <aj_strerror (status)>" on stderr, exit 1. */
 void aj_cli_die (struct aj_cli *cli, int status, const char *what)
   __attribute__ ((noreturn));
-/* Print the shared part of --help. */
-void aj_cli_help_common (FILE *out);
 /* --version. */
 void aj_cli_version (struct aj_cli *cli) __attribute__ ((noreturn));
 

@@ -29,15 +29,19 @@ bin=${AJ_BIN:+$AJ_BIN/}
 here=$(dirname "$0")
 mkdir -p "$dir"
 
-knee=$("${bin}aj-dimless" --opts)
-robot=$("${bin}aj-dimless" --opts --mass 0.2 --length 0.15 --kappa-p 0.05 --beta-p 0.02 \
+# Each joint's groups go to a parameter file that the tools read with
+# --params: a bad input makes aj-dimless exit 2 and write nothing, where
+# $(aj-dimless --opts) outside set -e would let the tools run the default.
+"${bin}aj-dimless" --params-out "$dir/knee.par"
+"${bin}aj-dimless" --mass 0.2 --length 0.15 --kappa-p 0.05 --beta-p 0.02 \
   --kappa-max 100 --beta-max 0.2 --f-max-fl 200 --f-max-ext 100 --l0 0.02 --l-min 0.015 \
-  --tau 0.5)
+  --tau 0.5 --params-out "$dir/robot.par"
 for joint in knee robot; do
-  eval "opts=\$$joint"
-  "${bin}aj-bode" $opts --fmin 0.01 --fmax 100 --points 300 -o "$dir/$joint-bode.dat"
+  "${bin}aj-bode" --params "$dir/$joint.par" --fmin 0.01 --fmax 100 --points 300 \
+    -o "$dir/$joint-bode.dat"
   for a in 0.1 1; do
-    "${bin}aj-sweep" $opts --fmin 0.01 --fmax 100 --points 31 --amplitude $a --quiet \
+    "${bin}aj-sweep" --params "$dir/$joint.par" --fmin 0.01 --fmax 100 --points 31 \
+      --amplitude $a --quiet \
       -o "$dir/$joint-sweep-a$a.dat"
   done
 done

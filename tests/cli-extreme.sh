@@ -59,11 +59,14 @@ for ex in "--eta-p 1e6" "--inertia 1e-6" "--eta-a 1e7" "--freq 1e4" "--mu-m 1e-4
           "--geometry printed" "--gating activation" "--geometry printed --gravity printed --mu-m 10" \
           "--gating activation --mu-m 1e-4 --eta-p 1e6"; do
   timed aj-linear $ex; check "aj-linear $ex"
+  timed aj-sim $ex --periods 2 --samples-per-period 50; check "aj-sim $ex"
+  # aj-bode and aj-sweep sweep the frequency, aj-relax has no drive: no --freq
+  case $ex in --freq*) continue;; esac
   timed aj-bode $ex --points 30; check "aj-bode $ex"
   timed aj-relax $ex; check "aj-relax $ex"
-  timed aj-sim $ex --periods 2 --samples-per-period 50; check "aj-sim $ex"
   timed aj-sweep $ex --points 3 --fmin 0.1 --fmax 10 --accuracy 1e-3; check "aj-sweep $ex"
 done
+timed aj-bode --points 2 --fmin 1e3 --fmax 1e4; check "aj-bode at f = 1e3, 1e4"
 # the drive frequency at its extreme, through the sweep itself
 timed aj-sweep --points 2 --fmin 1e3 --fmax 1e4; check "aj-sweep at f = 1e3, 1e4"
 

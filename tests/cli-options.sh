@@ -19,6 +19,8 @@ TABLE='
 --steady=1
 --opts=1
 --merge=1
+--params /nonexistent/aj-params
+--params-out
 --eta-a -5
 --eta-fl nan
 --eta-ext inf
