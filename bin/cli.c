@@ -188,9 +188,11 @@ aj_cli_degrees (double rad)
   return rad * 180 / 3.14159265358979323846;   /* as aj_params_fprint */
 }
 
-/* Degrees to radians, choosing among the nearest doubles the one whose
-   aj_cli_degrees is DEG again: DEG / (180/pi) alone misses in about one
-   case in five, and a header read back would then move by an ulp. */
+/* Degrees to radians, so that a header read back gives the same radians:
+   the double nearest DEG / (180/pi) whose aj_cli_degrees is DEG, if one is
+   near (DEG / (180/pi) alone misses in about one case in five), and of the
+   doubles with the same degrees, which are often two, the lowest.  The
+   header's degrees then name one double, the one the replay picks too. */
 static double
 from_degrees (double deg)
 {
@@ -199,10 +201,12 @@ from_degrees (double deg)
     {
       up = nextafter (up, INFINITY), down = nextafter (down, -INFINITY);
       if (aj_cli_degrees (up) == deg)
-        return up;
-      if (aj_cli_degrees (down) == deg)
-        return down;
+        x = up;
+      else if (aj_cli_degrees (down) == deg)
+        x = down;
     }
+  for (double d = aj_cli_degrees (x); aj_cli_degrees (nextafter (x, -INFINITY)) == d;)
+    x = nextafter (x, -INFINITY);
   return x;
 }
 
