@@ -111,6 +111,8 @@ shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-resume.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
 	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
+# the run's identity (its header) and parameter files (--params)
+shell_tests += tests/cli-identity.sh tests/cli-params.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
