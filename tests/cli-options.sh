@@ -123,4 +123,39 @@ for tool in aj-linear aj-bode aj-sim aj-sweep aj-relax aj-map aj-dimless; do
   [ -z "$missing" ]
   ok $? "$tool: every option of --help has a bad value in the table${missing:+ (missing:$missing)}"
 done
+
+# An option a tool does not use is refused, not recorded: exit 2, one line
+# "unrecognized option", nothing on stdout, and --help does not list it.
+while read -r tool opt value; do
+  "$BIN/$tool" $opt $value > "$TMP/out" 2> "$TMP/err" < /dev/null
+  st=$?
+  [ $st = 2 ] && [ ! -s "$TMP/out" ] && [ "$(wc -l < "$TMP/err")" = 1 ] \
+    && grep -q -e "unrecognized option '$opt'" "$TMP/err" \
+    && ! "$BIN/$tool" --help | grep -q -e "$opt\\b"
+  ok $? "$tool $opt $value: refused, exit 2, not in --help (exit $st: $(head -c 160 "$TMP/err"))"
+done <<'EOT'
+aj-bode --freq 7
+aj-bode --phase 10
+aj-bode --quiet
+aj-bode --strict
+aj-bode --stepper rk4
+aj-linear --phase 10
+aj-linear --quiet
+aj-linear --harmonics 3
+aj-sweep --freq 2
+aj-sim --pass-db -4
+aj-sim --stop-db -30
+aj-sim --strict
+aj-relax --amplitude 0.3
+aj-relax --harmonics 3
+aj-relax --drive flexor
+aj-relax --freq 2
+aj-relax --phase 10
+aj-relax --max-periods 9
+aj-relax --steady-tol 1e-3
+aj-relax --pass-db -4
+aj-relax --stop-db -30
+aj-relax --strict
+aj-relax --method shooting
+EOT
 done_testing
