@@ -4,7 +4,12 @@
 # valgrind do not mix; ASan checks the same there).
 . "$top_srcdir/tests/lib.sh"
 
+printf '# a parameter file\neta_p = 2\n# phase_deg = 6.3\n# theta_star_deg = 1\n' > "$TMP/p.dat"
+printf 'eta_p = 2\nbogus = 1\n' > "$TMP/bad.dat"
 cases="aj-linear|--mu-m 10 --eta-eff 1000
+aj-sweep|--params $TMP/p.dat --points 2 --accuracy 1e-3
+aj-linear|--params $TMP/bad.dat
+aj-dimless|--mass 0.3 --params-out $TMP/j.par
 aj-bode|--points 20
 aj-bode|--input fl --points 5 --csv
 aj-sweep|--points 2 --accuracy 1e-3 --mu-m 3
