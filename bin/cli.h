@@ -144,7 +144,7 @@ struct aj_cli
   const char *eta_option;    /* the last --eta-a/--eta-fl/--eta-ext given */
   int mu_j_given;            /* --mu-j was on the command line */
   int csv_first;             /* no field written on the current CSV row yet */
-  int simulates;             /* the tool takes AJ_CLI_SIM_LONGOPTS */
+  int simulates;             /* the tool integrates (the stiffness note) */
   aj_sim_options sim;        /* integrator settings */
   unsigned long max_periods; /* steady-state settings, applied by */
   double steady_tol;         /* aj_cli_steady_options */
