@@ -10,7 +10,7 @@ include_HEADERS = lib/asymjoint.h
 lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
 	lib/status.c lib/params.c lib/dimensional.c lib/drive.c lib/model.c lib/equilibrium.c \
-	lib/linear.c lib/spectrum.c lib/response.c \
+	lib/linear.c lib/step.c lib/spectrum.c lib/response.c \
 	lib/sim.h lib/simulate.c lib/steady.c lib/relax.c lib/map.c
 lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
@@ -20,7 +20,7 @@ pkgconfig_DATA = asymjoint.pc
 
 # ------------------------------------------------------------------ tools
 noinst_LIBRARIES = bin/libcli.a
-bin_libcli_a_SOURCES = bin/cli.c bin/cli.h
+bin_libcli_a_SOURCES = bin/cli.c bin/cli.h bin/record.c
 bin_PROGRAMS = bin/aj-linear bin/aj-bode bin/aj-sweep bin/aj-sim bin/aj-relax bin/aj-map \
 	bin/aj-dimless
 LDADD = bin/libcli.a lib/libasymjoint.la $(GSL_LIBS) -lm
@@ -47,7 +47,7 @@ tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
-	tests/t-relax tests/t-map tests/t-shooting tests/t-dimless
+	tests/t-relax tests/t-map tests/t-shooting tests/t-dimless tests/t-step
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -58,6 +58,7 @@ tests_t_response_LDADD = $(TEST_LDADD)
 tests_t_simulate_LDADD = $(TEST_LDADD)
 tests_t_steady_LDADD = $(TEST_LDADD)
 tests_t_relax_LDADD = $(TEST_LDADD)
+tests_t_step_LDADD = $(TEST_LDADD)
 tests_t_map_LDADD = $(TEST_LDADD)
 tests_t_shooting_LDADD = $(TEST_LDADD)
 tests_t_dimless_LDADD = $(TEST_LDADD)
@@ -108,7 +109,7 @@ fuzz-smoke: $(fuzz_targets)
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
-	tests/cli-resume.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
+	tests/cli-resume.sh tests/cli-output.sh tests/cli-kill.sh tests/cli-export.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
 	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \
 	tests/examples.sh tests/figures.sh tests/man-pages.sh
 # the run's identity (its header) and parameter files (--params)
@@ -123,10 +124,15 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 	export top_srcdir top_builddir GNUPLOT GROFF SANITIZED;
 
 # ----------------------------------------------------------------- examples
-dist_noinst_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/paper/style.gp \
-	examples/paper/fig2.gp examples/paper/fig3.gp examples/paper/fig4.gp
-dist_noinst_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh examples/paper/render.sh examples/paper/claims.sh \
-	bench/run.sh
+# Installed under $(docdir)/examples, where the man pages point.
+exampledir = $(docdir)/examples
+dist_example_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/minimal.c
+dist_example_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh
+examplepaperdir = $(docdir)/examples/paper
+dist_examplepaper_DATA = examples/paper/style.gp examples/paper/fig2.gp examples/paper/fig3.gp \
+	examples/paper/fig4.gp
+dist_examplepaper_SCRIPTS = examples/paper/render.sh examples/paper/claims.sh
+dist_noinst_SCRIPTS = bench/run.sh
 EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md $(EXTRA_DIST_FUZZ)
 
 # The installed library, headers and pkg-config file, used as a user would.
@@ -137,6 +143,17 @@ installcheck-local:
 	  `PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(PKG_CONFIG) --cflags --libs asymjoint` -lm
 	LD_LIBRARY_PATH='$(DESTDIR)$(libdir)' ./installcheck.tmp/minimal > installcheck.tmp/out
 	grep -q '^k 2002$$' installcheck.tmp/out
+	@# the example of libasymjoint(3), as a reader copies it out of the page
+	sed -n '/^\.SH EXAMPLES/,/^\.SH/{/^\.EX/,/^\.EE/p}' '$(DESTDIR)$(man3dir)/libasymjoint.3' \
+	  | sed '/^\.E[XE]/d; s/\\e/\\/g; s/\\-/-/g' > installcheck.tmp/example.c
+	PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(CC) -std=c11 -Wall -Wextra -Werror \
+	  -o installcheck.tmp/example installcheck.tmp/example.c \
+	  `PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(PKG_CONFIG) --cflags --libs asymjoint` -lm
+	LD_LIBRARY_PATH='$(DESTDIR)$(libdir)' ./installcheck.tmp/example | grep -q '^k .* regime [0-3]$$'
+	@# the examples the man pages name, installed where they say
+	for f in bode.gp sweep.gp sweep.sh joints.sh slurm-map.sh minimal.c paper/claims.sh paper/fig4.gp; do \
+	  test -f '$(DESTDIR)$(docdir)/examples/'$$f || { echo "not installed: examples/$$f"; exit 1; }; \
+	done
 	'$(DESTDIR)$(bindir)/aj-bode' --version > /dev/null
 	rm -rf installcheck.tmp
 

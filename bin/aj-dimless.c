@@ -78,7 +78,9 @@ usage (int status)
           "                       --params-out)\n"
           "      --params FILE    inputs from FILE, 'key = value' lines as this\n"
           "                       tool's header writes them; options after it win\n"
-          "  -o, --output FILE    write to FILE (replaced only when the run succeeds)\n"
+          "  -o, --output FILE    write to FILE (replaced only when the run succeeds;\n"
+"                       a device or FIFO is written in place, a symlink\n"
+"                       followed)\n"
           "      --help           this help\n"
           "      --version        version\n"
           "Exit status: 0 ok, 2 usage or bad value.\n");
@@ -201,8 +203,8 @@ main (int argc, char **argv)
                             "inertia", "lmin_fl", "lmin_ext", "tau_s" };
       double v[] = { p.eta_fl, p.eta_ext, p.eta_p, p.mu_j, p.mu_m, p.gamma, p.inertia,
                      p.lmin_fl, p.lmin_ext, j.tau };
-      fprintf (cli.out, "# %s (%s) %s: the joint's dimensionless groups\n", cli.prog,
-               PACKAGE_NAME, aj_version ());
+      fprintf (cli.out, "# the joint's dimensionless groups, by %s %s\n", cli.prog,
+               aj_version ());
       for (size_t i = 0; i < sizeof v / sizeof *v; i++)
         {
           fprintf (cli.out, "%s = ", key[i]);

@@ -53,6 +53,7 @@ ALT='
 --fmax 1.3
 --points 3
 --input fl
+--export ss
 --periods 2
 --samples-per-period 5
 --theta0 80

@@ -9,6 +9,8 @@
 # (5.5, 6.3, 8.1, 8.9, 6.7, 5.1 deg do not), non-default integrator settings.
 cases='aj-linear|--freq 3.3 --theta-rest 5.5 --mu-m 1.7 --op-fl 0.05 --pass-db -2.5
 aj-linear|--eta-eff 777 --mu-m 3 --tau 0.37
+aj-linear|--export ss --freq 2.5 --theta-rest 5.5
+aj-linear|--export python --op-ext 0.1
 aj-bode|--points 7 --theta-rest 5.5 --input ext --amplitude 0.3
 aj-bode|--points 5 --fmin 0.3 --drive flexor --eta-eff 600
 aj-sim|--periods 1.5 --samples-per-period 7 --theta0 8.1 --omega0 8.9 --phase 6.3 --accuracy 1e-3
@@ -53,6 +55,10 @@ printf '# my joint\n\neta_p = 3.5\n#   mu_m   =   2\n  theta_rest_deg = 80  \n' 
 "$BIN/aj-linear" --params "$TMP/hand" > "$TMP/b" && "$BIN/aj-linear" --eta-p 3.5 --mu-m 2 --theta-rest 80 > "$TMP/c"
 cmp -s "$TMP/b" "$TMP/c"
 ok $? "a hand-written file: with and without '#', spaces, comments and blank lines"
+printf 'eta_p=3.5\n# units: k=torque/rad\n' > "$TMP/hand"
+"$BIN/aj-linear" --params "$TMP/hand" > "$TMP/b" && "$BIN/aj-linear" --eta-p 3.5 > "$TMP/c"
+cmp -s "$TMP/b" "$TMP/c"
+ok $? "key=value without spaces; a '#' line without ' = ' is a comment"
 # aj-linear's output: its 'key value' data rows end the header
 "$BIN/aj-linear" --freq 2 > "$TMP/a" && "$BIN/aj-linear" --params "$TMP/a" > "$TMP/b"
 cmp -s "$TMP/a" "$TMP/b"
