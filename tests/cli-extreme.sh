@@ -35,7 +35,7 @@ timed () {
 check () {   # check DESCRIPTION: a run ended well
   if [ $status = 0 ]; then
     case $tool in
-      aj-linear) finite_kv "$TMP/out" "bandwidth resonance_freq resonance_peak rho_db" \
+      aj-linear) finite_kv "$TMP/out" "bandwidth resonance_freq resonance_peak resonance_peak_deg peak_time rho_db" \
                  && { [ "$(key "$TMP/out" rho_db)" != nan ] || [ "$(key "$TMP/out" p_rigid_deg)" = 0 ]; } ;;
       aj-relax) finite_kv "$TMP/out" "" ;;
       aj-sweep) finite_rows "$TMP/out" 2 12 \
