@@ -38,8 +38,7 @@ usage (int status)
           "                       theta - theta* (rad): an Octave/MATLAB script\n"
           "                       (control package), a python-control script, or\n"
           "                       the plain matrices A, B, C, D\n\n", cli.prog);
-  aj_cli_help_kv (stdout);
-  aj_cli_help_common (stdout);
+  aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
 
@@ -117,22 +116,33 @@ overflow_warning (const aj_summary *s)
              cli.p.inertia, list);
 }
 
+static int export = EXPORT_NONE;
+/* Header keys that are results, not settings. */
+static const struct aj_cli_key result_keys[] = { { "theta_star_deg", 0 }, { NULL, 0 } };
+
+static int
+option (int c, const char *arg)
+{
+  if (c != OPT_EXPORT)
+    return 0;
+  export = aj_cli_choice (&cli, "--export", arg, export_names);
+  return 1;
+}
+
 int
 main (int argc, char **argv)
 {
+  /* --freq sets where mag, rho and the regime are evaluated; the phase
+     moves nothing that aj-linear prints. */
   static const struct option longopts[] = {
-    AJ_CLI_LONGOPTS, AJ_CLI_KV_LONGOPTS,
+    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_KV_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS, AJ_CLI_FREQ_LONGOPTS,
+    AJ_CLI_OPPOINT_LONGOPTS, AJ_CLI_REGIME_LONGOPTS,
     { "export", required_argument, NULL, OPT_EXPORT },
     { NULL, 0, NULL, 0 }
   };
-  int c, export = EXPORT_NONE;
   aj_cli_init (&cli, "aj-linear");
-  aj_cli_longopts (&cli, longopts);
-  while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-    if (c == OPT_EXPORT)
-      export = aj_cli_choice (&cli, "--export", optarg, export_names);
-    else if (!aj_cli_common (&cli, c, optarg, argv, usage))
-      usage (AJ_EXIT_USAGE);
+  cli.keys = result_keys;
+  aj_cli_options (&cli, argc, argv, longopts, option, usage);
   if (export != EXPORT_NONE && cli.json)
     aj_cli_usage_error (&cli, "--export writes a script or matrices, not JSON");
   if (export != EXPORT_NONE && cli.csv)
@@ -165,6 +175,7 @@ main (int argc, char **argv)
         aj_cli_die (&cli, GSL_ENOMEM, "allocating");
       cli.out = mem;
       aj_cli_header (&cli);
+      aj_cli_comment (&cli, "export", "%s", export_names[export]);
       aj_cli_comment (&cli, "theta_star_deg", "%.17g", s.lin.theta_star * DEG);
       fputs ("# states: x = [theta - theta_star (rad); omega (rad per unit time)]\n"
              "# inputs: u = [u_fl; u_ext; drive] (activation; the drive's fundamental,\n"

@@ -6,7 +6,7 @@
 . "$top_srcdir/tests/lib.sh"
 
 if command -v python3 > /dev/null; then
-  for cmd in "aj-linear" "aj-linear --inertia 1e-6 --tau 0.02" "aj-relax" "aj-relax --gamma 0.1"; do
+  for cmd in "aj-linear" "aj-linear --inertia 1e-6 --tau 0.02" "aj-relax" "aj-relax --gamma 0.1" "aj-dimless" "aj-dimless --mass 2"; do
     set -- $cmd
     tool=$1; shift
     "$BIN/$tool" "$@" > "$TMP/plain"
@@ -23,6 +23,8 @@ for line in open(sys.argv[2]):
     line = line.rstrip("\n")
     if line.startswith("# ") and " = " in line:
         k, v = line[2:].split(" = ", 1)
+        if v.endswith(")") and " (" in v:      # an SI input's unit
+            v = v[:v.index(" (")]
     elif line and not line.startswith("#"):
         k, v = line.split(" ", 1)
     else:
