@@ -56,18 +56,31 @@ aj_cli_init (struct aj_cli *cli, const char *prog)
   opterr = 0;                   /* we word getopt's errors ourselves */
 }
 
+/* One diagnostic line on stderr: "PROG: [WHERE: ]MESSAGE[: strerror
+   (ERRNUM)][; try 'PROG --help']", the progress line ended first. */
+static void
+vmessage (struct aj_cli *cli, const char *where, int errnum, int try_help,
+          const char *fmt, va_list ap)
+{
+  aj_cli_progress_end (cli);
+  fprintf (stderr, "%s: ", cli->prog);
+  if (where)
+    fprintf (stderr, "%s: ", where);
+  vfprintf (stderr, fmt, ap);
+  if (errnum)
+    fprintf (stderr, ": %s", strerror (errnum));
+  if (try_help)
+    fprintf (stderr, "; try '%s --help'", cli->prog);
+  fputc ('\n', stderr);
+}
+
 void
 aj_cli_usage_error (struct aj_cli *cli, const char *fmt, ...)
 {
   va_list ap;
-  aj_cli_progress_end (cli);
-  fprintf (stderr, "%s: ", cli->prog);
-  if (cli->params_where)
-    fprintf (stderr, "%s: ", cli->params_where);
   va_start (ap, fmt);
-  vfprintf (stderr, fmt, ap);
+  vmessage (cli, cli->params_where, 0, 1, fmt, ap);
   va_end (ap);
-  fprintf (stderr, "; try '%s --help'\n", cli->prog);
   aj_cli_cleanup (cli);
   aj_cli_exit (AJ_EXIT_USAGE);
 }
@@ -76,14 +89,9 @@ void
 aj_cli_error (struct aj_cli *cli, int status, int errnum, const char *fmt, ...)
 {
   va_list ap;
-  aj_cli_progress_end (cli);
-  fprintf (stderr, "%s: ", cli->prog);
   va_start (ap, fmt);
-  vfprintf (stderr, fmt, ap);
+  vmessage (cli, NULL, errnum, 0, fmt, ap);
   va_end (ap);
-  if (errnum)
-    fprintf (stderr, ": %s", strerror (errnum));
-  fputc ('\n', stderr);
   if (status)
     {
       aj_cli_cleanup (cli);
@@ -465,7 +473,7 @@ aj_cli_options (struct aj_cli *cli, int argc, char **argv, const struct option *
 
 /* Options that are not settings of a run: never in a parameter file. */
 static const char *const not_settings[] = {
-  "help", "version", "params", "output", "csv", "quiet", "strict", "resume", "merge",
+  "help", "version", "params", "output", "csv", "json", "header-row", "quiet", "strict", "resume", "merge",
   "threads", "opts", "params-out", NULL
 };
 
@@ -960,12 +968,9 @@ void
 aj_cli_warn (struct aj_cli *cli, const char *fmt, ...)
 {
   va_list ap;
-  aj_cli_progress_end (cli);
-  fprintf (stderr, "%s: ", cli->prog);
   va_start (ap, fmt);
-  vfprintf (stderr, fmt, ap);
+  vmessage (cli, NULL, 0, 0, fmt, ap);
   va_end (ap);
-  fputc ('\n', stderr);
 }
 
 /* The option a header line "# key = ..." of aj_params_fprint sets. */

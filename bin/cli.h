@@ -1,6 +1,6 @@
 /* cli.h: what every asymjoint tool shares: the common options (model, drive,
    operating point, output), strict number parsing, one-line diagnostics,
-   the "# key = value" header, rows and exit codes (CLI.md). */
+   the "# key = value" header, rows and exit codes. */
 #ifndef AJ_CLI_H
 #define AJ_CLI_H
 

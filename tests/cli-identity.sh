@@ -89,7 +89,7 @@ ALT='
 aj-dimless:--tau 2
 '
 # Options that are not settings: they change no number written.
-NOT_SETTINGS=' --help --version --output --csv --quiet --strict --resume --merge --threads 
+NOT_SETTINGS=' --help --version --output --csv --json --header-row --quiet --strict --resume --merge --threads 
   --params --params-out --opts '
 
 for tool in aj-linear aj-bode aj-sim aj-sweep aj-relax aj-map aj-dimless; do
