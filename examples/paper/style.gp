@@ -16,3 +16,7 @@ set tics out
 # Dotted lines: x = X (call vline(X)) and y = Y across the plotted range.
 vline(x) = sprintf("set arrow from %g, graph 0 to %g, graph 1 nohead front dt 3 lw 1.5 lc rgb 'white'", x, x)
 hline(y) = sprintf("set arrow from graph 0, first %g to graph 1, first %g nohead front dt 3 lw 1.5 lc rgb 'white'", y, y)
+# Room on each panel's left for its y label and on its right for the colour
+# box and its label, so that neighbouring panels' labels do not overlap.
+set lmargin 10
+set rmargin 14
