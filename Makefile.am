@@ -118,7 +118,7 @@ shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
 	tests/cli-resume.sh tests/cli-output.sh tests/cli-kill.sh tests/cli-export.sh tests/cli-format.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
 	tests/cli-threads.sh tests/cli-interrupt.sh \
 	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \
-	tests/examples.sh tests/figures.sh tests/man-pages.sh
+	tests/examples.sh tests/figures.sh tests/man-pages.sh tests/docs-cite.sh
 # the run's identity (its header) and parameter files (--params)
 shell_tests += tests/cli-identity.sh tests/cli-params.sh
 TESTS = $(lib_tests) $(shell_tests)
@@ -140,7 +140,7 @@ dist_examplepaper_DATA = examples/paper/style.gp examples/paper/fig2.gp examples
 	examples/paper/fig4.gp
 dist_examplepaper_SCRIPTS = examples/paper/render.sh examples/paper/claims.sh
 dist_noinst_SCRIPTS = bench/run.sh
-EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md $(EXTRA_DIST_FUZZ)
+EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md $(EXTRA_DIST_FUZZ) doc
 
 # The installed library, headers and pkg-config file, used as a user would.
 installcheck-local:

@@ -1,5 +1,5 @@
 /* aj-dimless: a physical joint in SI units to the model's dimensionless
-   groups (MODEL.md section 8), as key-value lines or as options for the
+   groups (asymjoint(7) section 8), as key-value lines or as options for the
    other tools. */
 #include <config.h>
 #include <math.h>

@@ -2,7 +2,7 @@
  *
  * The non-dimensional model of a hinge driven by two Hill-like muscles of
  * unequal strength (Romo-Rivera et al., Living Machines 2025), as specified
- * in the project's MODEL.md.  Angles are radians, time is in units of the
+ * in asymjoint(7).  Angles are radians, time is in units of the
  * cycle period, frequencies in cycles per unit time (w = 2 pi f).
  *
  * Conventions: functions that can fail return an int status, AJ_OK (0) on
@@ -73,7 +73,7 @@ extern const char *const aj_drive_names[];
 /* Index of NAME in the NULL-terminated list NAMES (exact match), or -1. */
 int aj_name_lookup (const char *const names[], const char *name);
 
-/* One experiment: the model of MODEL.md section 1, its drive (section 3),
+/* One experiment: the model of asymjoint(7) section 1, its drive (section 3),
    the operating point (section 4) and the regime thresholds.  A plain
    value type, filled by aj_params_default. */
 typedef struct
@@ -100,7 +100,7 @@ typedef struct
   double stop_db;           /* rho <= stop_db: regime III (default -20) */
 } aj_params;
 
-/* The defaults of MODEL.md: eta 1000, eta_p 1, mu_j 1, mu_m 1, gamma 1,
+/* The defaults of asymjoint(7): eta 1000, eta_p 1, mu_j 1, mu_m 1, gamma 1,
    J 0.1, L_min 0.5, theta_rest pi/2, a 1, f 1, alternating drive. */
 void aj_params_default (aj_params *p);
 
@@ -120,7 +120,7 @@ int aj_params_get (const aj_params *p, const char *name, double *value);
    an unknown name. */
 const char *aj_params_expect (const char *name);
 
-/* Fixed total capacity (MODEL.md section 1): eta_fl = eta_ext =
+/* Fixed total capacity (asymjoint(7) section 1): eta_fl = eta_ext =
    2 eta_eff / (1 + mu_m), with p->mu_m as it is now.  GSL_EDOM when
    eta_eff is negative or not finite. */
 int aj_params_set_eta_eff (aj_params *p, double eta_eff);
@@ -133,7 +133,7 @@ void aj_fprint_exact (FILE *out, double v);
 
 /* ------------------------------------------------------ physical joints */
 
-/* A joint in SI units (MODEL.md section 8).  Arrays are indexed AJ_FL,
+/* A joint in SI units (asymjoint(7) section 8).  Arrays are indexed AJ_FL,
    AJ_EXT.  The model's geometry makes a muscle's moment arm at rest equal
    to its resting length l0. */
 typedef struct
@@ -153,7 +153,7 @@ typedef struct
                            NaN: a uniform rod about its end, m l^2 / 3 */
 } aj_joint;
 
-/* mu_j from both muscles' torque scales (the paper's and MODEL.md's
+/* mu_j from both muscles' torque scales (the paper's and asymjoint(7)'s
    definition: sum_i beta_max F_max L0^2 / beta_p), or from the flexor's
    alone (the one for which the dimensionless torque times beta_p / tau is
    the SI torque; see aj-dimless(1)). */
@@ -195,7 +195,7 @@ void aj_drive_activation (const aj_params *p, double t, double A[2]);
 
 /* Net torque T and its analytic partial derivatives at (theta, omega) for
    the clipped activations u[i] = sigma(A_i).  The model depends on the
-   activations only through u, so d_u are the input gains of MODEL.md
+   activations only through u, so d_u are the input gains of asymjoint(7)
    section 4. */
 typedef struct
 {
@@ -224,7 +224,7 @@ int aj_model_jacobian (double t, const double y[], double *dfdy,
    AJ_ENOEQUIL when there is none; GSL_EDOM for bad parameters. */
 int aj_equilibrium (const aj_params *p, double *theta_star);
 
-/* The linear model of MODEL.md section 4 about the operating point. */
+/* The linear model of asymjoint(7) section 4 about the operating point. */
 typedef struct
 {
   double theta_star;     /* rad */
@@ -305,7 +305,7 @@ double aj_spectrum_thd (const aj_harmonic h[], size_t nharm);
 
 /* ------------------------------------------------- linear drive response */
 
-/* The linear prediction of theta(t) under P's drive (MODEL.md section 4):
+/* The linear prediction of theta(t) under P's drive (asymjoint(7) section 4):
    the Fourier coefficients U_i[n] of the clipped inputs
    u_i(t) = sigma(A_i(t)) - sigma(A_i*) are taken once with FFTW, and at
    each frequency theta_n = sum_i H_i(j n w) U_i[n]. */
@@ -361,7 +361,7 @@ int aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM]);
    orbit start); NaN before any successful setup. */
 double aj_response_rigid_p2p (aj_response *r);
 
-/* Operating-point summary of MODEL.md section 4, for aj-linear. */
+/* Operating-point summary of asymjoint(7) section 4, for aj-linear. */
 typedef struct
 {
   aj_linear lin;
@@ -572,7 +572,7 @@ int aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o,
 
 /* ------------------------------------------------------------ relaxation */
 
-/* Passive release (MODEL.md section 5, paper Fig. 2). */
+/* Passive release (asymjoint(7) section 5, paper Fig. 2). */
 typedef enum { AJ_RELAX_FIRST, AJ_RELAX_SETTLE } aj_relax_criterion;
 extern const char *const aj_relax_criterion_names[];   /* "first", "settle" */
 typedef enum { AJ_DAMPING_OVER, AJ_DAMPING_CRITICAL, AJ_DAMPING_UNDER } aj_damping;

@@ -1,5 +1,5 @@
 /* dimensional.c: a physical joint in SI units and its dimensionless groups
-   (MODEL.md section 8; paper section 2.4). */
+   (asymjoint(7) section 8; paper section 2.4). */
 #include <config.h>
 #include <math.h>
 #include <stddef.h>

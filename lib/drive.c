@@ -1,4 +1,4 @@
-/* drive.c: the activation waveforms of MODEL.md section 3, superimposed on
+/* drive.c: the activation waveforms of asymjoint(7) section 3, superimposed on
    the operating point, and the clip sigma. */
 #include <config.h>
 #include <math.h>

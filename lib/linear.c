@@ -1,4 +1,4 @@
-/* linear.c: the linearisation of MODEL.md section 4 (k, c, b, poles, H),
+/* linear.c: the linearisation of asymjoint(7) section 4 (k, c, b, poles, H),
    the regime rule and phase unwrapping. */
 #include <config.h>
 #include <math.h>

@@ -1,4 +1,4 @@
-/* model.c: the equations of motion of MODEL.md section 2 and their analytic
+/* model.c: the equations of motion of asymjoint(7) section 2 and their analytic
    derivatives, for every geometry, gating and gravity variant. */
 #include <config.h>
 #include <math.h>
@@ -13,7 +13,7 @@ static inline void
 torque (const aj_params *p, double theta, double omega, const double u[2], aj_torque *out,
         const int derivs)
 {
-  /* The geometry is written for theta_rest = pi/2: relabel (MODEL.md 1),
+  /* The geometry is written for theta_rest = pi/2: relabel (asymjoint(7) section 1),
      th = theta - theta_rest + pi/2, with sin th and cos th from the
      deviation so that they are exact at rest. */
   double dev = theta - p->theta_rest;

@@ -23,7 +23,7 @@ aj_name_lookup (const char *const names[], const char *name)
   return -1;
 }
 
-/* The ranges of MODEL.md section 1. */
+/* The ranges of asymjoint(7) section 1. */
 typedef enum { RANGE_ANY, RANGE_NONNEG, RANGE_POS, RANGE_UNIT } range;
 
 static const char *const range_words[] = {

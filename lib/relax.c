@@ -1,4 +1,4 @@
-/* relax.c: passive release (MODEL.md section 5, paper Fig. 2): tau_relax of
+/* relax.c: passive release (asymjoint(7) section 5, paper Fig. 2): tau_relax of
    the model by event detection, tau_lin of its linearisation in closed
    form. */
 #include <config.h>

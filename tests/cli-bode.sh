@@ -1,5 +1,5 @@
 # cli-bode.sh: aj-bode against |H(jw)| and arg H(jw) evaluated here with awk
-# from k, c, b (MODEL.md section 4), phase continuity, grids and columns.
+# from k, c, b (asymjoint(7) section 4), phase continuity, grids and columns.
 . "$top_srcdir/tests/lib.sh"
 
 # An asymmetric, lightly damped point so every column has something to say.

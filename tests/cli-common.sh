@@ -1,11 +1,11 @@
-# cli-common.sh: the contract every tool shares (CLI.md): --help, --version,
+# cli-common.sh: the contract every tool shares: --help, --version,
 # and bad input exits 2 with one line on stderr and nothing on stdout.
 . "$top_srcdir/tests/lib.sh"
 
 TOOLS="aj-linear aj-bode aj-sim aj-sweep aj-relax"
 
 # Bad values for the shared options: non-numeric, nan, inf, trailing junk,
-# out of MODEL.md's ranges, overflow, unknown names and options.
+# out of the ranges of asymjoint(7) section 1, overflow, unknown names and options.
 COMMON_BAD='
 --inertia abc
 --inertia nan

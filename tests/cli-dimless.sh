@@ -42,7 +42,7 @@ for tool in aj-bode aj-sweep aj-sim aj-relax; do
 done
 
 # --tau: frequencies in hertz and times in seconds as added last columns;
-# the columns without it stay as they are (CLI.md's columns are kept).
+# the columns without it stay as they are (the documented columns are kept).
 T=0.5
 # with_si A B SPEC: B is A's rows with extra last columns, SPEC "col:factor ..."
 # giving each added column as a column of A times a factor

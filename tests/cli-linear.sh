@@ -1,4 +1,4 @@
-# cli-linear.sh: aj-linear's keys against the closed forms of MODEL.md
+# cli-linear.sh: aj-linear's keys against the closed forms of asymjoint(7)
 # section 4, computed here with awk, and the worked example of section 9.
 . "$top_srcdir/tests/lib.sh"
 

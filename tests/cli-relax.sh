@@ -1,4 +1,4 @@
-# cli-relax.sh: aj-relax's keys, MODEL.md's worked example, criteria, the
+# cli-relax.sh: aj-relax's keys, the worked example of asymjoint(7) section 9, criteria, the
 # muscles on request, the never-relaxed path, bad input.
 . "$top_srcdir/tests/lib.sh"
 

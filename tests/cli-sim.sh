@@ -1,5 +1,5 @@
 # cli-sim.sh: aj-sim's time series: columns, sampling, the drive columns
-# against MODEL.md section 3, --steady against aj-sweep, bad input.
+# against asymjoint(7) section 3, --steady against aj-sweep, bad input.
 . "$top_srcdir/tests/lib.sh"
 
 run aj-sim --periods 2 --samples-per-period 8
@@ -29,7 +29,7 @@ simp2p=$(awk '!/^#/ { if (n == 0 || $2 > mx) mx = $2; if (n == 0 || $2 < mn) mn 
 run aj-sweep --points 1 --fmin 1
 sweepp2p=$(awk '!/^#/ { print $2 }' "$TMP/out")
 close "$simp2p" "$sweepp2p" 1e-5; ok $? "--steady samples span aj-sweep's p2p ($simp2p vs $sweepp2p)"
-close "$sweepp2p" 28.9853 2e-6; ok $? "aj-sweep p2p is MODEL.md's 28.9853"
+close "$sweepp2p" 28.9853 2e-6; ok $? "aj-sweep p2p is asymjoint(7)'s 28.9853"
 
 # The steps do not depend on the output density.
 run aj-sim --periods 3 --samples-per-period 10

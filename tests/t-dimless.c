@@ -1,4 +1,4 @@
-/* t-dimless: a physical joint's dimensionless groups (MODEL.md section 8):
+/* t-dimless: a physical joint's dimensionless groups (asymjoint(7) section 8):
    a hand-computed example, the paper's definitions term by term, the SI
    equation of motion against the dimensionless one (the independent
    check of every group), a round trip from groups to a joint and back,

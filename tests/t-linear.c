@@ -1,4 +1,4 @@
-/* t-linear: k, c, b, poles, w_n, zeta against the closed forms of MODEL.md
+/* t-linear: k, c, b, poles, w_n, zeta against the closed forms of asymjoint(7)
    section 4; H(j w) against the polynomial; the regime rule; unwrapping. */
 #include <config.h>
 #include <math.h>

@@ -1,4 +1,4 @@
-/* t-model: the torque of MODEL.md section 2 against a literal second
+/* t-model: the torque of asymjoint(7) section 2 against a literal second
    implementation, and every analytic derivative against central finite
    differences, for every variant (geometry x gating x gravity), asymmetric
    mu_m and non-zero operating points. */
@@ -14,7 +14,7 @@ sigma (double y)
   return y < 0 ? 0 : y > 1 ? 1 : y;
 }
 
-/* MODEL.md section 2 written out term by term, independently of lib/. */
+/* asymjoint(7) section 2 written out term by term, independently of lib/. */
 static double
 reference_torque (const aj_params *p, double theta, double omega, double ufl, double uext)
 {

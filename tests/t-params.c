@@ -1,4 +1,4 @@
-/* t-params: defaults of MODEL.md section 1, range checks that name the
+/* t-params: defaults of asymjoint(7) section 1, range checks that name the
    field, setting by name, the eta_eff rule, the reproducible header; numbers
    read and written in the C locale whatever the host program's. */
 #include <config.h>
@@ -104,7 +104,7 @@ main (void)
   aj_params_default (&p);
   ok (aj_params_check (&p, &bad) == AJ_OK && bad == NULL, "defaults pass the check");
   ok (p.eta_fl == 1000 && p.eta_ext == 1000 && p.eta_p == 1 && p.mu_j == 1
-      && p.mu_m == 1 && p.gamma == 1 && p.inertia == 0.1, "model defaults of MODEL.md");
+      && p.mu_m == 1 && p.gamma == 1 && p.inertia == 0.1, "model defaults of asymjoint(7)");
   ok (p.lmin_fl == 0.5 && p.lmin_ext == 0.5 && fabs (p.theta_rest - M_PI / 2) < 1e-15
       && p.amplitude == 1 && p.freq == 1, "L_min, theta_rest, a, f defaults");
   ok (p.geometry == AJ_GEOMETRY_EXCURSION && p.gating == AJ_GATING_NONE

@@ -49,7 +49,7 @@ main (void)
   plan (19);
   aj_relax_options_default (&o);
 
-  /* MODEL.md section 9. */
+  /* asymjoint(7) section 9. */
   aj_sim *s = passive_sim (&p);
   ok (aj_relax_run (s, &p, &o, &r) == AJ_OK, "default passive release");
   is_double (r.tau_relax, 0.52878, 5e-6, "worked example: tau_relax 0.52878");

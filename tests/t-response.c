@@ -1,7 +1,7 @@
 /* t-response: the linear drive response (all harmonics) against closed
    forms: the half-wave rectified sine, the pure fundamental of the
    symmetric drive, P_rigid = a (1 - L_min), quasi-static p2p, regimes,
-   the summary's DC gain, bandwidth and resonance, and MODEL.md's worked
+   the summary's DC gain, bandwidth and resonance, and asymjoint(7)'s worked
    example. */
 #include <config.h>
 #include <math.h>
@@ -175,7 +175,7 @@ main (void)
   ok (isnan (s.resonance_freq) && isnan (s.resonance_peak) && s.lin.zeta > 1 / sqrt (2),
       "no resonance when zeta > 1/sqrt 2");
 
-  /* MODEL.md section 9, an independent implementation's numbers, to the
+  /* asymjoint(7) section 9, an independent implementation's numbers, to the
      digits printed there. */
   aj_params_default (&p);
   aj_summary_eval (r, &p, &s);

@@ -1,6 +1,6 @@
 /* t-steady: the nonlinear steady state of the model against the linear
    path.  As a -> 0 the fundamental converges to the linear prediction
-   (MODEL.md section 5): 1% in amplitude and 0.5 degrees in phase at
+   (asymjoint(7) section 5): 1% in amplitude and 0.5 degrees in phase at
    a = 0.01, and the asymmetric drive's DC and 2nd harmonic to 2%; the error
    shrinks at least in proportion to a.  Also: the worked example, every
    stepper, and the period cap. */
@@ -164,7 +164,7 @@ main (void)
         }
     }
 
-  /* MODEL.md section 9: the nonlinear response at the defaults. */
+  /* asymjoint(7) section 9: the nonlinear response at the defaults. */
   aj_params_default (&p);
   aj_steady_options o;
   aj_steady st;
