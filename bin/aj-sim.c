@@ -29,7 +29,7 @@ usage (int status)
           "      --theta0 DEG     initial angle (default: theta*, the operating point)\n"
           "      --omega0 DEG     initial angular velocity, degrees per unit time (0)\n"
           "      --steady         first reach the periodic steady state (as aj-sweep)\n"
-          "                       and print from there\n\n", cli.prog);
+          "                       and print from the next drive-period boundary\n\n", cli.prog);
   aj_cli_help (&cli, stdout);
   exit (AJ_EXIT_OK);
 }
@@ -116,11 +116,17 @@ main (int argc, char **argv)
       if ((status = aj_steady_state (sim, ws, &so, &st)))
         aj_cli_die (&cli, status, "reaching the steady state");
       aj_steady_ws_free (ws);
-      /* Print from the start of the measured period. */
+      /* Print from the first drive-period boundary at or after the start of
+         the measured period (a transient may have been left to die for a
+         fraction of a period), so that the output overlays the drive. */
       to_steady = st.periods;
-      t0 = st.t0;
-      if ((status = aj_sim_reset (sim, t0, st.y0)))
+      double period = 1 / p->freq, start = period * ceil (st.t0 / period - 1e-9);
+      double y1[AJ_DIM] = { st.y0[0], st.y0[1] };
+      if ((status = aj_sim_reset (sim, st.t0, st.y0))
+          || (start > st.t0 && (status = aj_sim_sample (sim, start, &start, 1, y1)))
+          || (status = aj_sim_reset (sim, start, y1)))
         aj_cli_die (&cli, status, "restarting at the steady state");
+      t0 = start;
     }
 
   size_t n = (size_t) llround (total) + 1;

@@ -52,4 +52,15 @@ for args in "--periods 0" "--periods x" "--samples-per-period 0" "--samples-per-
   ok $(( status != 2 || $(wc -l < "$TMP/err") != 1 || $(wc -c < "$TMP/out") )) \
     "aj-sim $args: exit 2, one line, no output"
 done
+
+# --steady starts at a drive-period boundary (it started at t = 0.976 at
+# f = 0.1), and one printed period closes on itself.
+for f in 0.1 1 7; do
+  run aj-sim --steady --freq $f --periods 1 --samples-per-period 8
+  grep -v '^#' "$TMP/out" | awk -v f=$f 'NR == 1 { t0 = $1; th0 = $2 } { t = $1; th = $2 }
+    END { k = t0 * f; d = k - int (k + 0.5); if (d < 0) d = -d
+          e = th - th0; if (e < 0) e = -e
+          exit !(d < 1e-9 && (t - t0) * f > 0.999999 && e < 1e-4) }'
+  ok $? "aj-sim --steady --freq $f: starts at a multiple of the period, and one period closes"
+done
 done_testing
