@@ -31,13 +31,14 @@ usage (int status)
           "continuous along the sweep; rho_db, regime and lin_p2p_deg always\n"
           "describe the drive (all its harmonics).\n\n"
           "Sweep:\n"
-          "      --fmin F         lowest frequency (default: a decade below the\n"
-          "                       slowest pole)\n"
+          "      --fmin F         lowest frequency (default: where the magnitude is\n"
+          "                       still within 0.1 %% of its DC value, or a decade\n"
+          "                       below the slowest pole if that is lower)\n"
           "      --fmax F         highest frequency (default: a decade above the\n"
           "                       fastest pole)\n"
-          "      --points N       log-spaced points, inclusive (200); 1 evaluates\n"
-          "                       --fmin alone.  Without --fmin and --fmax, up to\n"
-          "                       %d more points resolve a resonance peak\n"
+          "      --points N       exactly N log-spaced points, inclusive; 1 evaluates\n"
+          "                       --fmin alone.  Without --fmin, --fmax and --points:\n"
+          "                       200, and up to %d more across a resonance peak\n"
           "      --input drive|fl|ext   transfer function to report (drive)\n\n",
           cli.prog, RESONANCE_POINTS + 1);
   aj_cli_help (&cli, stdout);
@@ -54,6 +55,24 @@ compare (const void *a, const void *b)
 /* The frequency grid: log-spaced, and with an automatic range, points
    across a lightly damped resonance (at FR, NaN when there is none) so
    that the peak is resolved. */
+/* The highest frequency below which |D(0)| / |D(j w)| stays within REL of 1
+   (D = k - J w^2 + j c w, every input's denominator): |D|^2 / k^2 =
+   1 + a W + b W^2 in W = w^2, a = (c^2 - 2 k J) / k^2, b = J^2 / k^2, leaves
+   [1/(1+REL)^2, 1/(1-REL)^2] first at the smallest positive root. */
+static double
+flat_freq (const aj_linear *lin, double rel)
+{
+  double k = lin->k, J = lin->inertia, c = lin->c;
+  double a = (c * c - 2 * k * J) / (k * k), b = J * J / (k * k);
+  double g = a < 0 ? 1 / ((1 + rel) * (1 + rel)) : 1 / ((1 - rel) * (1 - rel));
+  /* b W^2 + a W + (1 - g) = 0; the root nearest 0 on the side the curve moves */
+  double q = 1 - g, disc = a * a - 4 * b * q;
+  double W = disc < 0 ? -a / (2 * b) : 2 * -q / (a + (a < 0 ? -1 : 1) * sqrt (disc));
+  if (!(W > 0) || !isfinite (W))
+    W = sqrt (fabs (q) / b);
+  return sqrt (W) / (2 * PI);
+}
+
 static double *
 frequency_grid (const aj_linear *lin, double fr, double fmin, double fmax, long points,
                 int automatic, size_t *count)
@@ -87,6 +106,7 @@ frequency_grid (const aj_linear *lin, double fr, double fmin, double fmax, long 
 
 static double freq_min = NAN, freq_max = NAN;
 static long points = 200;
+static int points_given = 0;
 static int input = INPUT_DRIVE;
 
 static int
@@ -96,7 +116,10 @@ option (int c, const char *arg)
     {
     case OPT_FMIN: freq_min = aj_cli_positive (&cli, "--fmin", arg); return 1;
     case OPT_FMAX: freq_max = aj_cli_positive (&cli, "--fmax", arg); return 1;
-    case OPT_POINTS: points = aj_cli_count (&cli, "--points", arg, 1, 10000000); return 1;
+    case OPT_POINTS:
+      points = aj_cli_count (&cli, "--points", arg, 1, 10000000);
+      points_given = 1;
+      return 1;
     case OPT_INPUT: input = aj_cli_choice (&cli, "--input", arg, input_names); return 1;
     default: return 0;
     }
@@ -135,10 +158,10 @@ main (int argc, char **argv)
   const aj_linear *lin = aj_response_linear (r);
 
   int given_fmin = !isnan (freq_min), given_fmax = !isnan (freq_max);
-  int automatic = !given_fmin && !given_fmax;
+  int automatic = !given_fmin && !given_fmax && !points_given;
   double p0 = gsl_complex_abs (lin->pole[0]), p1 = gsl_complex_abs (lin->pole[1]);
   if (isnan (freq_min))
-    freq_min = (p0 < p1 ? p0 : p1) / (2 * PI) / 10;
+    freq_min = fmin (flat_freq (lin, 1e-3), (p0 < p1 ? p0 : p1) / (2 * PI) / 10);
   if (isnan (freq_max))
     freq_max = points == 1 ? freq_min : (p0 > p1 ? p0 : p1) / (2 * PI) * 10;
   if (freq_min > freq_max)
@@ -150,13 +173,14 @@ main (int argc, char **argv)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
 
   aj_cli_header (&cli);
-  /* The grid as given: without --fmin and --fmax it follows from the
-     poles, which the parameters above fix. */
+  /* The grid as given: without --fmin, --fmax and --points it follows
+     from the poles, which the parameters above fix. */
   if (given_fmin)
     aj_cli_comment (&cli, "fmin", "%.17g", freq_min);
   if (given_fmax)
     aj_cli_comment (&cli, "fmax", "%.17g", freq_max);
-  aj_cli_comment (&cli, "points", "%ld", points);
+  if (points_given)               /* without it the default grid (and its resonance points) */
+    aj_cli_comment (&cli, "points", "%ld", points);
   aj_cli_comment (&cli, "input", "%s", input_names[input]);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", lin->theta_star * DEG);
   aj_cli_comment (&cli, "p_rigid_deg", "%.17g", aj_response_rigid_p2p (r) * DEG);

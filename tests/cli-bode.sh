@@ -52,14 +52,23 @@ run aj-bode --points 5
 cols=$(grep '^#' "$TMP/out" | tail -n 1)
 [ "$cols" = "# freq mag mag_db phase_deg rho_db regime lin_p2p_deg" ]
 ok $? "columns named on the last comment line"
-ok $(( $(grep -vc '^#' "$TMP/out") < 5 )) "automatic range: 5 points and the resonance ones"
+ok $(( $(grep -vc '^#' "$TMP/out") != 5 )) "--points 5: exactly 5 rows (no resonance points added)"
+run aj-bode --points 1
+ok $(( $(grep -vc '^#' "$TMP/out") != 1 )) "--points 1 without --fmin: one row"
 
 # Automatic range: a decade beyond the poles; the resonance is resolved.
 run aj-bode
 fmin=$(awk '!/^#/ { print $1; exit }' "$TMP/out")
 fmax=$(awk '!/^#/ { p = $1 } END { print p }' "$TMP/out")
-close "$fmin" "$(awk 'BEGIN { print 141.4920 / (2 * atan2(0, -1)) / 10 }')" 1e-5
-ok $? "fmin a decade below |pole| / 2 pi"
+# fmin: the magnitude there is within 0.1 % of the DC gain, and only just
+# (the range starts on the plateau: a decade below the pole, 2.25, was 1 % off)
+dc=$("$BIN/aj-linear" | awk '$1 == "dc_gain" { print $2 }')
+mag0=$(awk '!/^#/ { print $2; exit }' "$TMP/out")
+awk -v m="$mag0" -v d="$dc" 'BEGIN { r = m / d - 1; if (r < 0) r = -r; exit !(r <= 1.0000001e-3 && r >= 0.999e-3) }'
+ok $? "fmin where the magnitude leaves DC by 0.1 % ($fmin, mag $mag0, DC $dc)"
+close "$fmin" "$(awk 'BEGIN { k = 2002; c = 3; J = 0.1; a = (c*c - 2*k*J) / (k*k); b = J*J / (k*k)
+  g = 1 / (1.001 * 1.001); q = 1 - g; W = (-a - sqrt (a*a - 4*b*q)) / (2*b); printf "%.12g", sqrt (W) / (2 * atan2 (0, -1)) }')" 1e-9
+ok $? "fmin from |D(0)|/|D(jw)| = 1.001 solved in closed form"
 close "$fmax" "$(awk 'BEGIN { print 141.4920 / (2 * atan2(0, -1)) * 10 }')" 1e-5
 ok $? "fmax a decade above"
 peak=$(awk '!/^#/ && $2 > m { m = $2 } END { print m }' "$TMP/out")
