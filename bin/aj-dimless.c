@@ -233,6 +233,7 @@ main (int argc, char **argv)
                && aj_joint_moment (&j) == rod_moment (&j) ? ", m l^2/3" : "");
     }
   fprintf (cli.out, "# mu_j_basis = %s\n", aj_mu_j_basis_names[basis]);
+  aj_cli_units (&cli, "eta_fl eta_ext eta_p mu_j mu_m gamma inertia lmin_fl lmin_ext tau_s");
   aj_cli_columns (&cli, "key value");
   aj_cli_kv (&cli, "eta_fl", p.eta_fl);
   aj_cli_kv (&cli, "eta_ext", p.eta_ext);

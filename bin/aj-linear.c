@@ -42,17 +42,13 @@ usage (int status)
   exit (AJ_EXIT_OK);
 }
 
-/* Every key's unit, for the '# units:' header line ("1": dimensionless;
-   t: the model's unit of time; torque in the model's unit; activation is
-   dimensionless). */
-static const char units[] =
-  "theta_star_deg=deg k=torque/rad c=torque*t/rad b_fl=torque b_ext=torque "
-  "pole1_re=1/t pole1_im=rad/t pole2_re=1/t pole2_im=rad/t wn=rad/t zeta=1 "
-  "dc_gain=rad bandwidth=cycles/t resonance_freq=cycles/t resonance_peak=rad "
-  "p_rigid_deg=deg mag=rad phase_deg=deg lin_p2p_deg=deg rho_db=dB regime=1 "
-  "regime_name=text fn=cycles/t mag_deg=deg dc_gain_deg=deg resonance_peak_deg=deg "
-  "b_drive=torque overshoot=percent peak_time=t rise_time=t settling_time=t "
-  "(gains per unit activation)";
+/* The keys, in order, for the '# units:' line. */
+static const char key_names[] =
+  "theta_star_deg k c b_fl b_ext pole1_re pole1_im pole2_re pole2_im wn zeta dc_gain "
+  "bandwidth resonance_freq resonance_peak p_rigid_deg mag phase_deg lin_p2p_deg rho_db "
+  "regime regime_name fn mag_deg dc_gain_deg resonance_peak_deg b_drive overshoot "
+  "peak_time rise_time settling_time";
+static const char tau_keys[] = " freq_hz wn_rad_s bandwidth_hz resonance_hz";
 
 enum { OPT_EXPORT = AJ_CLI_TOOL };
 enum { EXPORT_NONE = -1, EXPORT_OCTAVE, EXPORT_PYTHON, EXPORT_SS };
@@ -196,8 +192,9 @@ main (int argc, char **argv)
     }
 
   aj_cli_header (&cli);
-  if (!cli.csv)
-    fprintf (cli.out, "# units: %s\n", units);
+  char names[sizeof key_names + sizeof tau_keys];
+  snprintf (names, sizeof names, "%s%s", key_names, isnan (cli.tau) ? "" : tau_keys);
+  aj_cli_units (&cli, names);
   aj_cli_columns (&cli, "key value");
   aj_cli_kv (&cli, "theta_star_deg", s.lin.theta_star * DEG);
   aj_cli_kv (&cli, "k", s.lin.k);

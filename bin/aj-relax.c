@@ -60,6 +60,8 @@ main (int argc, char **argv)
   aj_sim_free (sim);
 
   aj_cli_header (&cli);
+  aj_cli_units (&cli, isnan (cli.tau) ? "tau_relax tau_lin damping theta_star_deg k c"
+                      : "tau_relax tau_lin damping theta_star_deg k c tau_relax_s tau_lin_s");
   aj_cli_columns (&cli, "key value");
   aj_cli_kv (&cli, "tau_relax", res.tau_relax);
   aj_cli_kv (&cli, "tau_lin", res.tau_lin);

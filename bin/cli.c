@@ -1041,11 +1041,73 @@ aj_cli_comment (struct aj_cli *cli, const char *key, const char *fmt, ...)
   fputc ('\n', cli->out);
 }
 
+/* Every column's and key's unit ("1": dimensionless; t: the model's unit
+   of time; torque: the model's unit of torque; gains per unit activation),
+   by name; names ending _deg, _db, _hz and _s by their ending. */
+static const struct
+{
+  const char *name, *unit;
+} units[] = {
+  { "freq", "cycles/t" }, { "t", "t" }, { "omega_deg", "deg/t" }, { "omega_deg_s", "deg/s" },
+  { "A_fl", "activation" }, { "A_ext", "activation" }, { "mag", "rad" },
+  { "thd", "1" }, { "nl_ratio", "1" }, { "relax", "t" }, { "regime", "1" },
+  { "floquet", "1" }, { "periods", "periods" }, { "evals", "evaluations" },
+  { "spins", "turns" }, { "amp1_err", "1" },
+  { "k", "torque/rad" }, { "c", "torque*t/rad" }, { "b_fl", "torque" }, { "b_ext", "torque" },
+  { "b_drive", "torque" }, { "pole1_re", "1/t" }, { "pole1_im", "rad/t" },
+  { "pole2_re", "1/t" }, { "pole2_im", "rad/t" }, { "wn", "rad/t" }, { "zeta", "1" },
+  { "fn", "cycles/t" }, { "dc_gain", "rad" }, { "bandwidth", "cycles/t" },
+  { "resonance_freq", "cycles/t" }, { "resonance_peak", "rad" }, { "regime_name", "text" },
+  { "overshoot", "percent" }, { "peak_time", "t" }, { "rise_time", "t" },
+  { "settling_time", "t" }, { "tau_relax", "t" }, { "tau_lin", "t" }, { "damping", "text" },
+  { "wn_rad_s", "rad/s" }, { "relax_s", "s" },
+  /* the dimensionless groups (aj-dimless's keys, aj-map's axes) */
+  { "eta_a", "1" }, { "eta_fl", "1" }, { "eta_ext", "1" }, { "eta_eff", "1" }, { "eta_p", "1" },
+  { "mu_j", "1" }, { "mu_m", "1" }, { "gamma", "1" }, { "inertia", "1" }, { "lmin", "1" },
+  { "lmin_fl", "1" }, { "lmin_ext", "1" }, { "amplitude", "activation" },
+};
+
+static const char *
+unit_of (const char *name, size_t len)
+{
+  for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+    if (strlen (units[i].name) == len && strncmp (units[i].name, name, len) == 0)
+      return units[i].unit;
+  static const struct { const char *end, *unit; } ends[] = {
+    { "_deg", "deg" }, { "_db", "dB" }, { "_hz", "Hz" }, { "_s", "s" },
+  };
+  for (size_t i = 0; i < sizeof ends / sizeof ends[0]; i++)
+    {
+      size_t n = strlen (ends[i].end);
+      if (len > n && strncmp (name + len - n, ends[i].end, n) == 0)
+        return ends[i].unit;
+    }
+  return "?";
+}
+
+void
+aj_cli_units (struct aj_cli *cli, const char *names)
+{
+  if (cli->csv)
+    return;
+  fputs ("# units:", cli->out);
+  for (const char *c = names; *c;)
+    {
+      size_t n = strcspn (c, " ");
+      if (n)
+        fprintf (cli->out, " %.*s=%s", (int) n, c, unit_of (c, n));
+      c += n + (c[n] == ' ');
+    }
+  fputc ('\n', cli->out);
+}
+
 void
 aj_cli_columns (struct aj_cli *cli, const char *names)
 {
   if (!cli->csv)
     {
+      if (strcmp (names, "key value") != 0)   /* a key-value tool names its keys' units */
+        aj_cli_units (cli, names);
       fprintf (cli->out, "# %s\n", names);
       if (cli->header_row)      /* for gnuplot's columnheader */
         fprintf (cli->out, "%s\n", names);

@@ -284,6 +284,10 @@ void aj_cli_header (struct aj_cli *cli);
 void aj_cli_comment (struct aj_cli *cli, const char *key, const char *fmt, ...)
   __attribute__ ((format (printf, 3, 4)));
 void aj_cli_columns (struct aj_cli *cli, const char *names);
+/* "# units: NAME=UNIT ..." for the space-separated NAMES (aj_cli_columns
+   writes it above a table's column names; key-value tools call it with
+   their keys). */
+void aj_cli_units (struct aj_cli *cli, const char *names);
 void aj_cli_field (struct aj_cli *cli, double v);
 void aj_cli_end_row (struct aj_cli *cli);
 void aj_cli_blank_line (struct aj_cli *cli);

@@ -83,6 +83,27 @@ ok $(( status != 2 )) "--header-row with --csv exits 2"
 run aj-map --x eta_p:1:10:2 --y freq:1:2:2 --header-row --shard 1/2
 ok $(( status != 2 )) "aj-map --header-row with --shard exits 2"
 
+# One '# units:' line above the column names: a known unit for every
+# column (tables) or key (key-value tools), in their order.
+for cmd in "aj-linear" "aj-linear --tau 2" "aj-relax --tau 2" "aj-dimless" "aj-bode --points 2" \
+           "aj-sim --periods 1 --samples-per-period 2 --tau 1" "aj-sweep --points 1 --quiet --tau 3" \
+           "aj-map --x eta_a:1:2:1 --y freq:1:2:1 --quiet --tau 2 --metric p2p,bias,amp1,phase1,thd,ext,fl,nl_ratio,relax,lin_p2p,rho,regime,floquet,periods,evals,wn,zeta,dc_gain,bandwidth,resonance_freq,resonance_peak,overshoot,settling_time"; do
+  set -- $cmd
+  tool=$1; shift
+  "$BIN/$tool" "$@" > "$TMP/u" 2> /dev/null
+  grep '^# units: ' "$TMP/u" | sed 's/^# units: //' | tr ' ' '\n' > "$TMP/units"
+  sed 's/=.*//' "$TMP/units" > "$TMP/unames"
+  if grep -q '^# key value$' "$TMP/u"; then
+    grep -v '^#' "$TMP/u" | awk '{ print $1 }' > "$TMP/names"
+  else
+    grep '^#' "$TMP/u" | tail -n 1 | sed 's/^# //' | tr ' ' '\n' > "$TMP/names"
+    # the units line is the one just above the names
+    [ "$(grep '^#' "$TMP/u" | tail -n 2 | head -n 1 | cut -c1-9)" = "# units: " ] || echo bad >> "$TMP/units"
+  fi
+  cmp -s "$TMP/unames" "$TMP/names" && ! grep -q '=?$\|^bad$' "$TMP/units"
+  ok $? "$cmd: the '# units:' line gives a unit for every column or key"
+done
+
 if [ -n "${GNUPLOT:-}" ] && command -v "$GNUPLOT" > /dev/null; then
   "$BIN/aj-bode" --fmin 1 --fmax 100 --points 5 --header-row > "$TMP/b.dat"
   (cd "$TMP" && "$GNUPLOT" -e "set table 'tab.txt'; plot 'b.dat' using \"freq\":\"phase_deg\" with lines" 2> "$TMP/gp-err")
