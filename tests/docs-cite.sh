@@ -4,6 +4,7 @@
 # path that does not exist here.
 . "$top_srcdir/tests/lib.sh"
 
+build=$(cd "$top_builddir" && pwd)
 cd "$top_srcdir" || exit 1
 # What a release ships, as in Makefile.am's distribution (not build products).
 files=$(find lib bin man tests examples fuzz/*.c fuzz/*.h bench doc README.md quickstart \
@@ -28,7 +29,8 @@ for f in $files; do
   for path in $(grep -oE '(^|[^A-Za-z0-9_./-])(doc|examples|man|tests|bench)/[A-Za-z0-9_./-]*[A-Za-z0-9_]' "$f" 2> /dev/null \
                 | sed 's/^[^a-z]*//' | sed 's/\\-/-/g'); do
     case $path in *'*'*|*XXXX*) continue ;; esac
-    [ -e "$path" ] || [ -e "${path%.}" ] || missing="$missing $f:$path"
+    # a path may name a build product (examples/minimal), in the build tree
+    [ -e "$path" ] || [ -e "${path%.}" ] || [ -e "$build/$path" ] || missing="$missing $f:$path"
   done
 done
 [ -z "$missing" ]
