@@ -19,6 +19,7 @@
 #include <stddef.h>
 #include <stdio.h>
 #include <gsl/gsl_complex.h>
+#include <gsl/gsl_odeiv2.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -361,7 +362,7 @@ int aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM]);
    orbit start); NaN before any successful setup. */
 double aj_response_rigid_p2p (aj_response *r);
 
-/* Operating-point summary of asymjoint(7) section 4, for aj-linear. */
+/* Operating-point summary of asymjoint(7) section 4. */
 typedef struct
 {
   aj_linear lin;
@@ -382,8 +383,6 @@ typedef struct
 int aj_summary_eval (aj_response *r, const aj_params *p, aj_summary *s);
 
 /* ------------------------------------------------------------ simulation */
-
-#include <gsl/gsl_odeiv2.h>
 
 /* GSL's odeiv2 steppers by name, indexed by aj_stepper. */
 typedef enum
@@ -501,12 +500,8 @@ typedef struct
   double phase;             /* drive phase, rad: harmonics are relative to
                                sin (n (w t + phase)) */
   double reference;         /* angle that ext, fl and bias are measured from */
-  double tol;               /* period-map convergence, relative to the
-                               motion's peak-to-peak (1e-9, and never
-                               tighter than the simulation's rtol/2): on theta
-                               and omega / max (w, fastest), with the remaining transient
-                               extrapolated from the contraction per period,
-                               or on the Newton step when shooting */
+  double tol;               /* period-map convergence, relative to the motion's
+                               peak-to-peak (1e-9; never tighter than rtol/2) */
   double atol;              /* and an absolute floor, rad (1e-15) */
   unsigned long max_periods;/* periods integrated before giving up (20000) */
   size_t samples;           /* samples per measured period for FFTW (256) */
@@ -514,18 +509,8 @@ typedef struct
   aj_steady_method method;  /* AJ_STEADY_AUTO */
   int floquet;              /* compute the Floquet multipliers even when
                                integrating (shooting always has them) */
-  double decay;             /* the slowest linear decay rate (1/time), or 0
-                               when unknown: with it the transient is
-                               first left to decay for ln(1/tol)/decay
-                               (when that is shorter than a period), a
-                               fast contraction needs one measured period,
-                               and a slow one goes to shooting at once */
-  double fastest;           /* the fastest linear rate max |pole| (1/time),
-                               or 0 when unknown: an offset in omega is
-                               weighed by the angle it moves free motion,
-                               omega / max (w, fastest), not omega / w (on a
-                               stiff joint a fast mode holds omega errors
-                               of the integrator that move theta little) */
+  double decay;             /* the slowest linear decay rate (1/time); 0: unknown */
+  double fastest;           /* the fastest linear rate max |pole| (1/time); 0: unknown */
 } aj_steady_options;
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */
