@@ -238,24 +238,41 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
   int need_nl = wants (m, AJ_METRIC_P2P, AJ_METRIC_NL_RATIO)
                 || wants (m, AJ_METRIC_FLOQUET, AJ_METRIC_EVALS);
   int want_lin = wants (m, AJ_METRIC_LIN_P2P, AJ_METRIC_REGIME) || wants (m, AJ_METRIC_NL_RATIO, AJ_METRIC_NL_RATIO);
-  int need_lin = need_nl || want_lin;
+  int want_summary = wants (m, AJ_METRIC_WN, AJ_METRIC_SETTLING_TIME);
   int status;
+  aj_response_point lp;
   for (int k = 0; k < AJ_NMETRICS; k++)
     v[k] = NAN;
-  if (need_lin)
+  if (want_summary)
     {
-      aj_response_point lp;
-      /* The set-up gives the orbit start; the prediction itself only when
-         a metric asks for it. */
-      if ((status = aj_response_setup (w->resp, p))
-          || (want_lin && (status = aj_response_eval (w->resp, p->freq, 0, NULL, &lp))))
+      /* The operating point's linear summary (aj-linear's keys); its set-up
+         and its response at p->freq serve the metrics below too. */
+      aj_summary sm;
+      aj_step_info si;
+      if ((status = aj_summary_eval (w->resp, p, &sm))
+          || (status = aj_linear_step_info (&sm.lin, &si)))
         return status;
-      if (want_lin)
-        {
-          v[AJ_METRIC_LIN_P2P] = lp.p2p;
-          v[AJ_METRIC_RHO] = lp.rho_db;
-          v[AJ_METRIC_REGIME] = lp.regime;
-        }
+      v[AJ_METRIC_WN] = sm.lin.wn;
+      v[AJ_METRIC_ZETA] = sm.lin.zeta;
+      v[AJ_METRIC_DC_GAIN] = sm.dc_gain;
+      v[AJ_METRIC_BANDWIDTH] = sm.bandwidth;
+      v[AJ_METRIC_RESONANCE_FREQ] = sm.resonance_freq;
+      v[AJ_METRIC_RESONANCE_PEAK] = sm.resonance_peak;
+      v[AJ_METRIC_OVERSHOOT] = si.overshoot;
+      v[AJ_METRIC_SETTLING_TIME] = si.settling_time;
+      lp = sm.at;
+    }
+  /* Otherwise the set-up gives the orbit start; the prediction itself only
+     when a metric asks for it. */
+  else if ((need_nl || want_lin)
+           && ((status = aj_response_setup (w->resp, p))
+               || (want_lin && (status = aj_response_eval (w->resp, p->freq, 0, NULL, &lp)))))
+    return status;
+  if (want_lin)
+    {
+      v[AJ_METRIC_LIN_P2P] = lp.p2p;
+      v[AJ_METRIC_RHO] = lp.rho_db;
+      v[AJ_METRIC_REGIME] = lp.regime;
     }
   if (need_nl)
     {
@@ -295,23 +312,6 @@ eval_point (point_ws *w, const aj_map_spec *m, const aj_params *p, double out[])
       /* No linear motion to compare with (no drive reaches the linear
          model: amplitude 0, mu_j 0, gating at zero activation): undefined. */
       v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st.p2p / v[AJ_METRIC_LIN_P2P] : NAN;
-    }
-  if (wants (m, AJ_METRIC_WN, AJ_METRIC_SETTLING_TIME))
-    {
-      /* The operating point's linear summary (aj-linear's keys). */
-      aj_summary sm;
-      aj_step_info si;
-      if ((status = aj_summary_eval (w->resp, p, &sm))
-          || (status = aj_linear_step_info (&sm.lin, &si)))
-        return status;
-      v[AJ_METRIC_WN] = sm.lin.wn;
-      v[AJ_METRIC_ZETA] = sm.lin.zeta;
-      v[AJ_METRIC_DC_GAIN] = sm.dc_gain;
-      v[AJ_METRIC_BANDWIDTH] = sm.bandwidth;
-      v[AJ_METRIC_RESONANCE_FREQ] = sm.resonance_freq;
-      v[AJ_METRIC_RESONANCE_PEAK] = sm.resonance_peak;
-      v[AJ_METRIC_OVERSHOOT] = si.overshoot;
-      v[AJ_METRIC_SETTLING_TIME] = si.settling_time;
     }
   if (wants (m, AJ_METRIC_RELAX, AJ_METRIC_RELAX))
     {
