@@ -91,7 +91,7 @@ aj_linear_step_info (const aj_linear *lin, aj_step_info *info)
     AJ_FAIL (GSL_EDOM);
   step st = { .s = lin->c / (2 * lin->inertia) };
   st.w2 = lin->k / lin->inertia - st.s * st.s;
-  info->final = lin->k > 0 ? 1 / lin->k : NAN;
+  info->final = 1 / lin->k;      /* k > 0: checked above */
   int status;
   double t10, t90;
   if (st.w2 > 0)

@@ -93,7 +93,7 @@ if command -v python3 > /dev/null; then
   ok $? "python: the exported script is valid Python"
   if python3 -c "import control" 2> /dev/null; then
     python3 -c "exec(open('$TMP/model.py').read()); import numpy as np; print(abs(sys.dcgain()[0][2]) if np.ndim(sys.dcgain()) else sys.dcgain())" > "$TMP/py"
-    close "$(cat "$TMP/py")" "$(bin/aj-linear | key /dev/stdin dc_gain)" 1e-9
+    close "$(cat "$TMP/py")" "$("$BIN/aj-linear" | key /dev/stdin dc_gain)" 1e-9
     ok $? "python-control: the drive's DC gain equals dc_gain"
   else
     skip "python-control: the exported script runs" "python3-control is not installed"
