@@ -18,12 +18,11 @@ set -eu
 bin=${AJ_BIN:+$AJ_BIN/}
 N=${N:-100}
 ACC=${ACC:-1e-3}
-MAXP=2000
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/aj-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 now () { date +%s.%N; }
 
-echo "# asymjoint benchmark: $(nproc) cores, $(uname -m), N = $N, accuracy $ACC deg, max periods $MAXP"
+echo "# asymjoint benchmark: $(nproc) cores, $(uname -m), N = $N, accuracy $ACC deg, every other setting the default a user gets"
 echo "# $(${bin}aj-map --version)"
 printf '%-8s %-20s %7s %9s %9s %10s %11s %8s %6s %6s\n' workload method wall_s points/s evals/pt periods/pt max_err_deg over_1e-3 other failed
 
@@ -34,10 +33,10 @@ workload () {   # NAME then aj-map axes and options
     # the reference: the same method and start at rtol 1e-12 (where orbits
     # coexist, a method's error is measured against its own attractor)
     "${bin}aj-map" --quiet "$@" --metric p2p,bias --method "$method" --start "$start" \
-      --rtol 1e-12 --atol 1e-15 --max-periods $MAXP -o "$tmp/ref" 2> /dev/null
+      --rtol 1e-12 --atol 1e-15 -o "$tmp/ref" 2> /dev/null
     t0=$(now)
     "${bin}aj-map" --quiet "$@" --metric p2p,evals,periods,bias --method "$method" --start "$start" \
-      --accuracy "$ACC" --max-periods $MAXP -o "$tmp/run" 2> /dev/null
+      --accuracy "$ACC" -o "$tmp/run" 2> /dev/null
     t1=$(now)
     grep -v '^#' "$tmp/ref" | grep . > "$tmp/ref.rows"
     grep -v '^#' "$tmp/run" | grep . > "$tmp/run.rows"
@@ -61,9 +60,9 @@ workload fig4a --x mu_m:1e-2:1e2:$N --y freq:1e-2:1e2:$N --eta-eff 1000
 # A 40-point frequency sweep (aj-sweep), default parameters.
 for method in integrate shooting auto; do
   "${bin}aj-sweep" --quiet --points 40 --method $method --rtol 1e-12 --atol 1e-15 \
-    --max-periods $MAXP -o "$tmp/sref" 2> /dev/null
+    -o "$tmp/sref" 2> /dev/null
   t0=$(now)
-  "${bin}aj-sweep" --quiet --points 40 --method $method --accuracy "$ACC" --max-periods $MAXP -o "$tmp/srun" 2> /dev/null
+  "${bin}aj-sweep" --quiet --points 40 --method $method --accuracy "$ACC" -o "$tmp/srun" 2> /dev/null
   t1=$(now)
   paste "$tmp/srun" "$tmp/sref" | awk -v m="$method" -v t="$(echo "$t1 - $t0" | bc)" '
     !/^#/ { n++; d = $2 - $22; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++; p += $18 }
