@@ -11,7 +11,8 @@
 
 #define DEG AJ_CLI_DEG
 
-enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS };
+enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS, OPT_CONTINUE, OPT_OVER, OPT_BRANCH_SWITCH,
+       OPT_MAX_STEP };
 
 static struct aj_cli cli;
 
@@ -77,6 +78,39 @@ resumed_phases (const char *text, double *phase, double *lin_phase)
 
 static double freq_min = 0.01, freq_max = 100;
 static long points = 41;
+/* Continuation: over which parameter, where, how. */
+static int continuing, branch_switch = 1;
+static char over_name[64] = "freq";
+static double over_min = NAN, over_max = NAN, max_step = 0.05;
+
+/* --over NAME:MIN:MAX, NAME a model parameter aj-map's axes take. */
+static void
+parse_over (const char *arg)
+{
+  const char *c1 = strchr (arg, ':'), *c2 = c1 ? strchr (c1 + 1, ':') : NULL;
+  if (c2 == NULL || c1 == arg || (size_t) (c1 - arg) >= sizeof over_name)
+    aj_cli_usage_error (&cli, "--over wants NAME:MIN:MAX, not '%s'", arg);
+  memcpy (over_name, arg, (size_t) (c1 - arg));
+  over_name[c1 - arg] = 0;
+  double v;
+  aj_params p;
+  aj_params_default (&p);
+  if (aj_params_get (&p, over_name, &v) != AJ_OK)
+    aj_cli_usage_error (&cli, "--over: no model parameter '%s'", over_name);
+  char lo[64], hi[64];
+  size_t n1 = (size_t) (c2 - c1 - 1);
+  if (n1 >= sizeof lo || strlen (c2 + 1) >= sizeof hi)
+    aj_cli_usage_error (&cli, "--over: '%s' is too long", arg);
+  memcpy (lo, c1 + 1, n1);
+  lo[n1] = 0;
+  strcpy (hi, c2 + 1);
+  over_min = aj_cli_double (&cli, "--over", lo);
+  over_max = aj_cli_double (&cli, "--over", hi);
+  if (!(over_min < over_max))
+    aj_cli_usage_error (&cli, "--over: MIN (%g) must be below MAX (%g)", over_min, over_max);
+}
+
+static const char *const yes_no[] = { "yes", "no", NULL };
 
 static int
 option (int c, const char *arg)
@@ -86,8 +120,151 @@ option (int c, const char *arg)
     case OPT_FMIN: freq_min = aj_cli_positive (&cli, "--fmin", arg); return 1;
     case OPT_FMAX: freq_max = aj_cli_positive (&cli, "--fmax", arg); return 1;
     case OPT_POINTS: points = aj_cli_count (&cli, "--points", arg, 1, 1000000); return 1;
+    case OPT_CONTINUE: continuing = 1; return 1;
+    case OPT_OVER: parse_over (arg); return 1;
+    case OPT_BRANCH_SWITCH:
+      branch_switch = aj_cli_choice (&cli, "--branch-switch", arg, yes_no) == 0;
+      return 1;
+    case OPT_MAX_STEP: max_step = aj_cli_positive (&cli, "--max-step", arg); return 1;
     default: return 0;
     }
+}
+
+/* The row of a steady state beside its linear prediction at F, the
+   phases unwrapped along the previous row's (*PHASE, *LIN_PHASE, NaN at
+   a start). */
+static void
+measured_row (const aj_point_result *res, double f, double theta_star, size_t nharm,
+              double *phase, double *lin_phase, double v[NCOLS])
+{
+  const aj_response_point *lp = &res->lin;
+  const aj_steady *st = &res->steady;
+  const aj_harmonic *lin_h = res->lin_h;
+  double ph = st->h[1].phase, lph = lp->phase;
+  if (!isnan (*phase))
+    ph = aj_phase_unwrap (ph, *phase);
+  if (!isnan (*lin_phase))
+    lph = aj_phase_unwrap (lph, *lin_phase);
+  *phase = ph, *lin_phase = lph;
+  double lin_amp1 = lin_h[1].amp;
+  double row[NCOLS] = {
+    f, st->p2p * DEG, st->bias * DEG, st->ext * DEG, st->fl * DEG,
+    st->h[1].amp * DEG, ph * DEG, st->thd, lp->p2p * DEG, lin_amp1 * DEG, lph * DEG,
+    lp->regime, lin_amp1 > 0 ? st->h[1].amp / lin_amp1 - 1 : NAN,
+    (st->mean - theta_star) * DEG, lp->mean * DEG,
+    nharm >= 2 ? st->h[2].amp * DEG : NAN, nharm >= 2 ? lin_h[2].amp * DEG : NAN,
+    (double) st->periods, st->spins, st->floquet_max
+  };
+  memcpy (v, row, sizeof row);
+}
+
+/* The I-th of N grid values over [LO, HI]: log-spaced over a decade or
+   more of positive values (as the continuation's steps), else even. */
+static double
+grid_value (double lo, double hi, long i, long n)
+{
+  if (n == 1)
+    return lo;
+  double q = (double) i / (double) (n - 1);
+  return lo > 0 && hi >= 10 * lo ? lo * pow (hi / lo, q) : lo + q * (hi - lo);
+}
+
+/* P with the continued parameter at V (freq: the point's frequency). */
+static void
+at_value (aj_params *p, double v)
+{
+  if (aj_params_set (p, over_name, v) != AJ_OK)
+    aj_cli_die (&cli, GSL_EDOM, "setting the continued parameter");
+}
+
+/* --continue: every branch over the parameter, one row a point (and an
+   event's row at its located value), a blank line between branches. */
+static void
+continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, double theta_star)
+{
+  int is_freq = strcmp (over_name, "freq") == 0;
+  aj_cont_options co;
+  aj_cont_options_default (&co);
+  co.param = over_name;
+  co.min = over_min, co.max = over_max;
+  co.accuracy = fmax (cli.sim.rtol, 1e-14);   /* as --method hb: half of p2p's */
+  co.spin_limit = so->spin_limit;
+  co.branch_switch = branch_switch;
+  co.ds_max = max_step;
+  co.ds = fmin (co.ds, max_step);
+  co.ds_min = fmin (co.ds_min, co.ds);
+  aj_cont *c = aj_cont_alloc (AJ_HB_MAX_HARMONICS / 2);
+  /* Seeds: the attractors a sweep from the linear orbit finds on the grid
+     (harmonics to 32: Newton's start). */
+  aj_steady_options seed_o = *so;
+  seed_o.nharm = 32;
+  seed_o.phase = p->phase;
+  aj_point *sp = aj_point_alloc (p, &cli.sim, &seed_o);
+  if (c == NULL || sp == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  int status = aj_point_set_params (sp, p);
+  for (long i = 0; i < points && status == AJ_OK; i++)
+    {
+      double v = grid_value (co.min, co.max, i, points);
+      aj_params q = *p;
+      at_value (&q, v);
+      if (!is_freq && (status = aj_point_set_params (sp, &q)))
+        break;
+      aj_point_result res;
+      aj_cli_progress (&cli, (size_t) i, (size_t) points + 1);
+      int st = aj_point_eval (sp, q.freq, NULL, AJ_POINT_STEADY, &res);
+      if (st == AJ_EINTERRUPTED)
+        aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
+      if (st == AJ_OK && !res.steady.spins)
+        status = aj_cont_seed (c, v, res.steady.h, res.steady.nharm);
+    }
+  aj_point_free (sp);
+  if (status == AJ_OK)
+    status = aj_cont_run (c, p, &co, so);
+  aj_cli_progress (&cli, (size_t) points + 1, (size_t) points + 1);
+  if (status)
+    aj_cli_die (&cli, status, "continuing");
+  if (is_freq && (status = aj_point_set_params (pt, p)))
+    aj_cli_die (&cli, status, "linearising");
+  for (size_t b = 0; b < aj_cont_branches (c); b++)
+    {
+      const aj_cont_branch *br = aj_cont_branch_get (c, b);
+      if (b > 0)
+        aj_cli_blank_line (&cli);
+      const aj_cont_point *first = aj_cont_get (c, br->first);
+      aj_cli_comment (&cli, "branch", "%u from %s, %s %g to %g: %s; %zu points, %zu events",
+                      first->branch, aj_branch_start_names[br->start], over_name, br->value,
+                      br->value_end, aj_branch_end_names[br->end], br->count, br->events);
+      double phase = NAN, lin_phase = NAN;
+      for (size_t i = br->first; i < br->first + br->count; i++)
+        {
+          const aj_cont_point *cp = aj_cont_get (c, i);
+          aj_params q = *p;
+          at_value (&q, cp->value);
+          if (!is_freq && (status = aj_point_set_params (pt, &q)))
+            aj_cli_die (&cli, status, "linearising");
+          aj_point_result res;
+          if ((status = aj_point_eval (pt, q.freq, NULL, AJ_POINT_LINEAR, &res)))
+            aj_cli_die (&cli, status, "the linear prediction");
+          res.steady = cp->steady;
+          double row[NCOLS];
+          measured_row (&res, cp->value, theta_star, so->nharm, &phase, &lin_phase, row);
+          for (int k = 0; k < NCOLS; k++)
+            aj_cli_field (&cli, row[k]);
+          if (!isnan (cli.tau))
+            aj_cli_field (&cli, aj_cli_hz (&cli, q.freq));
+          aj_cli_field (&cli, cp->branch);
+          aj_cli_field (&cli, cp->stable);
+          aj_cli_field_text (&cli, aj_event_names[cp->event]);
+          aj_cli_end_row (&cli);
+          int sig = aj_cli_end_record (&cli);
+          if (sig)
+            aj_cli_interrupted (&cli, sig);
+          if (cli.write_errno)
+            break;
+        }
+    }
+  aj_cont_free (c);
 }
 
 /* Header keys that are results, not settings. */
@@ -105,6 +282,10 @@ main (int argc, char **argv)
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },
+    { "continue", no_argument, NULL, OPT_CONTINUE },
+    { "over", required_argument, NULL, OPT_OVER },
+    { "branch-switch", required_argument, NULL, OPT_BRANCH_SWITCH },
+    { "max-step", required_argument, NULL, OPT_MAX_STEP },
     { NULL, 0, NULL, 0 }
   };
   aj_cli_init (&cli, "aj-sweep");
@@ -115,6 +296,16 @@ main (int argc, char **argv)
   double fmin = freq_min, fmax = freq_max;
   if (points > 1 && fmin > fmax)
     aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
+  if (!continuing && (!isnan (over_min) || !branch_switch || max_step != 0.05))
+    aj_cli_usage_error (&cli, "--over, --branch-switch and --max-step need --continue");
+  if (continuing && cli.resume)
+    aj_cli_usage_error (&cli, "--continue cannot --resume (a run of branches is one record)");
+  if (continuing && isnan (over_min))
+    {
+      if (!(fmin < fmax))
+        aj_cli_usage_error (&cli, "--continue over freq needs --fmin below --fmax");
+      over_min = fmin, over_max = fmax;
+    }
   aj_cli_ready (&cli, argc, argv);
 
   aj_params p = cli.p;
@@ -137,7 +328,27 @@ main (int argc, char **argv)
   aj_cli_comment (&cli, "fmin", "%.17g", fmin);
   aj_cli_comment (&cli, "fmax", "%.17g", fmax);
   aj_cli_comment (&cli, "points", "%ld", points);
+  if (continuing)
+    {
+      aj_cli_comment (&cli, "continue", "%s:%.17g:%.17g", over_name, over_min, over_max);
+      aj_cli_comment (&cli, "branch_switch", "%s", yes_no[!branch_switch]);
+      aj_cli_comment (&cli, "max_step", "%.17g", max_step);
+    }
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
+  if (continuing)
+    {
+      /* the continued parameter first, and what a row is at the end */
+      char names[512];
+      snprintf (names, sizeof names, "%s p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
+                "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg lin_dc_deg "
+                "amp2_deg lin_amp2_deg periods spins floquet%s branch stable event", over_name,
+                isnan (cli.tau) ? "" : " freq_hz");
+      aj_cli_columns (&cli, names);
+      aj_cli_begin_records (&cli, 1, (NCOLS + 4) * 20 + 1, 0);
+      continuation (pt, &p, &so, theta_star);
+      aj_point_free (pt);
+      return aj_cli_finish (&cli);
+    }
   /* With --tau the frequency in hertz follows, as a last column. */
   aj_cli_columns (&cli, isnan (cli.tau) ? "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg "
                         "phase1_deg thd lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err "
@@ -155,9 +366,7 @@ main (int argc, char **argv)
       double f = points == 1 ? fmin : fmin * pow (fmax / fmin, (double) i / (double) (points - 1));
       double row[NCOLS];
       aj_point_result res;
-      const aj_response_point *lp = &res.lin;
       const aj_steady *st = &res.steady;
-      const aj_harmonic *lin_h = res.lin_h;
       aj_cli_progress (&cli, (size_t) i, (size_t) points);
       status = aj_point_eval (pt, f, NULL, AJ_POINT_LINEAR | AJ_POINT_STEADY, &res);
       if (status == AJ_EINTERRUPTED)  /* no result: the row is not written */
@@ -175,25 +384,7 @@ main (int argc, char **argv)
             row[NCOLS - 3] = (double) st->periods;
         }
       else
-        {
-          double ph = st->h[1].phase, lph = lp->phase;
-          if (!isnan (phase_prev))
-            ph = aj_phase_unwrap (ph, phase_prev);
-          if (!isnan (lin_phase_prev))
-            lph = aj_phase_unwrap (lph, lin_phase_prev);
-          phase_prev = ph, lin_phase_prev = lph;
-          double lin_amp1 = lin_h[1].amp;
-          double v[NCOLS] = {
-            f, st->p2p * DEG, st->bias * DEG, st->ext * DEG, st->fl * DEG,
-            st->h[1].amp * DEG, ph * DEG, st->thd, lp->p2p * DEG, lin_amp1 * DEG, lph * DEG,
-            lp->regime, lin_amp1 > 0 ? st->h[1].amp / lin_amp1 - 1 : NAN,
-            (st->mean - theta_star) * DEG, lp->mean * DEG,
-            so.nharm >= 2 ? st->h[2].amp * DEG : NAN, so.nharm >= 2 ? lin_h[2].amp * DEG : NAN,
-            (double) st->periods, st->spins, st->floquet_max
-          };
-          for (int k = 0; k < NCOLS; k++)
-            row[k] = v[k];
-        }
+        measured_row (&res, f, theta_star, so.nharm, &phase_prev, &lin_phase_prev, row);
       for (int k = 0; k < NCOLS; k++)
         aj_cli_field (&cli, row[k]);
       if (!isnan (cli.tau))

@@ -1212,6 +1212,15 @@ aj_cli_field (struct aj_cli *cli, double v)
 }
 
 void
+aj_cli_field_text (struct aj_cli *cli, const char *text)
+{
+  if (!cli->csv_first)
+    fputc (cli->csv ? ',' : ' ', cli->out);
+  cli->csv_first = 0;
+  fputs (text, cli->out);
+}
+
+void
 aj_cli_end_row (struct aj_cli *cli)
 {
   fputc ('\n', cli->out);

@@ -301,6 +301,7 @@ void aj_cli_columns (struct aj_cli *cli, const char *names);
    their keys). */
 void aj_cli_units (struct aj_cli *cli, const char *names);
 void aj_cli_field (struct aj_cli *cli, double v);
+void aj_cli_field_text (struct aj_cli *cli, const char *text);   /* a word, as a field */
 void aj_cli_end_row (struct aj_cli *cli);
 void aj_cli_blank_line (struct aj_cli *cli);
 void aj_cli_kv (struct aj_cli *cli, const char *key, double v);

@@ -714,6 +714,95 @@ int aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
 int aj_hb_residual (aj_hb *hb, const aj_params *p, size_t nharm, const double x[],
                     double r[], double *jac);
 
+/* ---------------------------------------------------------- continuation */
+
+/* Branches of periodic orbits: the harmonic-balance equations followed
+   by pseudo-arclength continuation over one parameter, with the
+   stability of every point (its Floquet multipliers) and the located
+   bifurcations: folds (LP), branch points (BP, where a second branch
+   crosses, as at a symmetry-breaking pitchfork), period doubling (PD),
+   tori (NS).  libasymjoint(3) describes the algorithm. */
+typedef enum { AJ_EVENT_NONE, AJ_EVENT_LP, AJ_EVENT_BP, AJ_EVENT_PD, AJ_EVENT_NS } aj_event;
+extern const char *const aj_event_names[];        /* "-", "LP", "BP", "PD", "NS" */
+
+typedef enum
+{
+  AJ_BRANCH_FROM_MIN, AJ_BRANCH_FROM_MAX, AJ_BRANCH_FROM_SEED, AJ_BRANCH_FROM_BP
+} aj_branch_start;
+typedef enum
+{
+  AJ_BRANCH_RANGE,              /* reached an end of the parameter's range */
+  AJ_BRANCH_LEAVES,             /* its orbit leaves the joint's range */
+  AJ_BRANCH_CLOSED,             /* came back to its first point */
+  AJ_BRANCH_JOINS,              /* reached a branch point already known */
+  AJ_BRANCH_STALLS,             /* no step converged, down to ds_min */
+  AJ_BRANCH_POINTS,             /* max_points reached */
+  AJ_BRANCH_HARMONICS           /* its orbit needs more harmonics than hmax */
+} aj_branch_end;
+extern const char *const aj_branch_start_names[], *const aj_branch_end_names[];
+
+typedef struct
+{
+  const char *param;        /* the parameter continued: a name aj_params_set
+                               takes ("freq") */
+  double min, max;          /* its range (1, 40); steps in log (param) when
+                               min > 0 and max >= 10 min */
+  double accuracy;          /* on theta (t), rad (1e-8) */
+  double ds, ds_min, ds_max;/* first, least and largest step in the
+                               arclength of (theta's coefficients in rad,
+                               the parameter scaled to 0..1) (0.01, 1e-7, 0.05) */
+  size_t max_points;        /* per branch (5000) */
+  unsigned max_branches;    /* (64) */
+  int branch_switch;        /* follow the second branch at every BP (1) */
+  double spin_limit;        /* a branch ends where its orbit leaves
+                               |theta - theta_rest| <= spin_limit, rad (pi) */
+} aj_cont_options;
+
+void aj_cont_options_default (aj_cont_options *o);
+
+typedef struct
+{
+  unsigned branch;          /* 1, 2, ... in the order found */
+  double value;             /* the parameter */
+  aj_event event;           /* at an event's located value, else NONE */
+  int stable;               /* every Floquet multiplier inside the unit circle */
+  size_t nharm;             /* harmonics of its series */
+  aj_steady steady;         /* the orbit measured as aj_hb_steady measures it */
+} aj_cont_point;
+
+typedef struct
+{
+  aj_branch_start start;
+  aj_branch_end end;        /* at its last point */
+  aj_branch_end start_end;  /* from a seed (followed both ways): at its first */
+  size_t first, count;      /* its points, aj_cont_get (first .. first + count - 1) */
+  size_t events;
+  double value, value_end;  /* the parameter at its first and last points */
+} aj_cont_branch;
+
+typedef struct aj_cont aj_cont;
+/* A workspace for series of up to HMAX harmonics (<= AJ_HB_MAX_HARMONICS). */
+aj_cont *aj_cont_alloc (size_t hmax);
+void aj_cont_free (aj_cont *c);
+/* An orbit found by other means (a sweep's) at parameter VALUE, theta's
+   harmonics 0..NHARM relative to sin (n (w t + phase)) for P's phase: the
+   next run follows a branch through it unless one found already does. */
+int aj_cont_seed (aj_cont *c, double value, const aj_harmonic h[], size_t nharm);
+/* Follow every branch: from both ends of the range (harmonic balance from
+   the linear solution), from each seed no branch passes through (both
+   ways), and from every BP found (with O->branch_switch), in that order.
+   Points are measured with SO (nharm, phase, reference).  Branches in
+   branch order; GSL_EINVAL for bad options, memory's and the model's
+   errors pass through (a branch that cannot go on ends; see its end). */
+int aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
+                 const aj_steady_options *so);
+size_t aj_cont_count (const aj_cont *c);
+const aj_cont_point *aj_cont_get (const aj_cont *c, size_t i);
+size_t aj_cont_branches (const aj_cont *c);
+const aj_cont_branch *aj_cont_branch_get (const aj_cont *c, size_t b);
+/* Torque evaluations the last run took. */
+unsigned long aj_cont_evals (const aj_cont *c);
+
 /* ------------------------------------------------------------ relaxation */
 
 /* Passive release (asymjoint(7) section 5, paper Fig. 2). */

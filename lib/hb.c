@@ -707,21 +707,87 @@ variational_matrix (aj_hb *hb, double tau, double a[4])
   a[0] = 0, a[1] = 1, a[2] = tq.d_theta / hb->p.inertia, a[3] = tq.d_omega / hb->p.inertia;
 }
 
+/* theta and d theta / d tau of the series at tau_i = 2 pi i / K + DELTA,
+   i < K, by one inverse transform each (K a power of two, 2 H < K <= nmax). */
+static void
+synthesise_shifted (aj_hb *hb, size_t k, double delta, double theta[], double dtheta[])
+{
+  const double *x = hb->x;
+  double *out[2] = { theta, dtheta };
+  for (int d = 0; d < 2; d++)
+    {
+      memset (hb->spec, 0, (k / 2 + 1) * sizeof *hb->spec);
+      hb->spec[0][0] = d == 0 ? x[0] : 0;
+      double c1 = cos (delta), s1 = sin (delta), c = c1, s = s1;
+      for (size_t j = 1; j <= hb->h; j++)
+        {
+          /* a cos j(tau + delta) + b sin j(tau + delta) = a' cos j tau + b' sin j tau */
+          double a = x[2 * j - 1], b = x[2 * j];
+          double ar = a * c + b * s, br = b * c - a * s, jj = (double) j;
+          if (d == 1)
+            {
+              double t = jj * br;
+              br = -jj * ar, ar = t;
+            }
+          hb->spec[j][0] = 0.5 * ar, hb->spec[j][1] = -0.5 * br;
+          double cn = c * c1 - s * s1;
+          s = s * c1 + c * s1, c = cn;
+        }
+      fftw_execute (hb->c2r[plan_index (k)]);
+      memcpy (out[d], hb->buf, k * sizeof *hb->buf);
+    }
+}
+
+/* T_theta / J and T_omega / J on the orbit at the K points tau_i + DELTA,
+   into A2[] and A3[] (which first hold theta and its tau-derivative). */
+static void
+variational_samples (aj_hb *hb, size_t k, double delta, double a2[], double a3[])
+{
+  double w = AJ_TWO_PI * hb->p.freq;
+  synthesise_shifted (hb, k, delta, a2, a3);
+  for (size_t i = 0; i < k; i++)
+    {
+      double A[2], tau = AJ_TWO_PI * (double) i / (double) k + delta;
+      aj__drive_at_phase (&hb->p, hb->p.amplitude, tau, A);
+      double u[2] = { aj__clip (A[0]), aj__clip (A[1]) };
+      aj_torque tq;
+      aj_model_torque (&hb->p, a2[i], w * a3[i], u, &tq);
+      a2[i] = tq.d_theta / hb->p.inertia, a3[i] = tq.d_omega / hb->p.inertia;
+    }
+  hb->evals += k;
+}
+
 /* The monodromy matrix over one period from tau = 0 with K steps of the
    fourth-order Magnus method (two Gauss points and their commutator);
-   *LOGSCALE the log of the factor kept out of M (M stays of order 1). */
+   *LOGSCALE the log of the factor kept out of M (M stays of order 1).
+   The orbit at the Gauss points by transforms when K allows (two shifted
+   grids of K points), else term by term. */
 static void
 monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
 {
   double period = 1 / hb->p.freq, h = period / (double) k, w = AJ_TWO_PI * hb->p.freq;
   double g = sqrt (3.0) / 6, cm = sqrt (3.0) / 12 * h * h;
+  int sampled = k > 2 * hb->h && k <= hb->nmax && k == samples_for (k, 1);
+  if (sampled)
+    {
+      variational_samples (hb, k, AJ_TWO_PI * (0.5 - g) / (double) k, hb->theta, hb->omega);
+      variational_samples (hb, k, AJ_TWO_PI * (0.5 + g) / (double) k, hb->accel, hb->torque);
+    }
   m[0] = 1, m[1] = 0, m[2] = 0, m[3] = 1;
   *logscale = 0;
   for (size_t i = 0; i < k; i++)
     {
       double t = h * (double) i, a1[4], a2[4], om[4], e[4], c[4];
-      variational_matrix (hb, w * (t + (0.5 - g) * h), a1);
-      variational_matrix (hb, w * (t + (0.5 + g) * h), a2);
+      if (sampled)
+        {
+          a1[0] = 0, a1[1] = 1, a1[2] = hb->theta[i], a1[3] = hb->omega[i];
+          a2[0] = 0, a2[1] = 1, a2[2] = hb->accel[i], a2[3] = hb->torque[i];
+        }
+      else
+        {
+          variational_matrix (hb, w * (t + (0.5 - g) * h), a1);
+          variational_matrix (hb, w * (t + (0.5 + g) * h), a2);
+        }
       /* [A2, A1] = A2 A1 - A1 A2 */
       for (int r = 0; r < 2; r++)
         for (int s = 0; s < 2; s++)
@@ -772,7 +838,7 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
       /* A fourth-order method: the finer result is off by about a
          fifteenth of the change, and the extrapolation by far less. */
       if ((fabs (tr2 - tr1) <= 15 * FLOQUET_TOL && fabs (det2 - det1) <= 15 * FLOQUET_TOL)
-          || k >= FLOQUET_MAX_STEPS)
+          || k >= FLOQUET_MAX_STEPS || 2 * k > hb->nmax)
         break;
     }
   /* With the last two (K and 2K steps) Richardson-extrapolated. */
@@ -798,14 +864,26 @@ aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
   int status = aj_hb_solve (hb, p, o, info);
   if (status)
     return status;
-  double mono[4];
   unsigned long fevals = 0;
-  if ((status = aj_hb_floquet (hb, mono, &fevals)))
-    return status;
+  status = aj__hb_measure (hb, so, out, &fevals);
   info->evals += fevals;
+  out->newton = info->newton;
+  return status;
+}
+
+int
+aj__hb_measure (aj_hb *hb, const aj_steady_options *so, aj_steady *out, unsigned long *evals)
+{
+  if (so->nharm < 1 || so->nharm > AJ_MAX_HARMONICS)
+    AJ_FAIL (GSL_EINVAL);
+  const aj_params *p = &hb->p;
+  double mono[4];
+  int status = aj_hb_floquet (hb, mono, evals);
+  if (status)
+    return status;
   aj__steady_multipliers (mono, out);
   out->periods = 0;
-  out->newton = info->newton;
+  out->newton = 0;
   out->shot = 0;
   out->turns = 0;
   aj_hb_harmonics (hb, so->nharm, out->h);
@@ -842,6 +920,50 @@ aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
   out->spins = out->p2p >= AJ_TWO_PI;
   out->t0 = 0;
   return aj_hb_state (hb, 0, out->y0);
+}
+
+/* Continuation's access to the equations at a size of its choosing. */
+int
+aj__hb_eval (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[],
+             double r[], double *jac)
+{
+  if (h < 1 || h > hb->hmax || n < 4 * h || n > hb->nmax || n != samples_for (n, 1))
+    AJ_FAIL (GSL_EINVAL);
+  int status = check_params (hb, p);
+  if (status)
+    return status;
+  hb->solved = 0;
+  set_size (hb, h, n);
+  evaluate (hb, x, r, jac, NULL);
+  return AJ_OK;
+}
+
+int
+aj__hb_adopt (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[])
+{
+  if (h < 1 || h > hb->hmax || n < 4 * h || n > hb->nmax || n != samples_for (n, 1))
+    AJ_FAIL (GSL_EINVAL);
+  int status = check_params (hb, p);
+  if (status)
+    return status;
+  set_size (hb, h, n);
+  memcpy (hb->x, x, (2 * h + 1) * sizeof *x);
+  memset (hb->x + 2 * h + 1, 0, 2 * (hb->hmax - h) * sizeof *hb->x);
+  hb->solved = 1;
+  return AJ_OK;
+}
+
+const double *
+aj__hb_series (const aj_hb *hb, size_t *h, size_t *n)
+{
+  *h = hb->h, *n = hb->n;
+  return hb->solved ? hb->x : NULL;
+}
+
+size_t
+aj__hb_samples_for (size_t h, size_t ratio)
+{
+  return samples_for (h, ratio);
 }
 
 int

@@ -1,0 +1,1095 @@
+/* continuation.c: branches of periodic orbits.  The harmonic-balance
+   equations R (x; lambda) = 0 of hb.c (x the orbit's Fourier
+   coefficients, lambda a model parameter, the drive frequency by default)
+   are followed by pseudo-arclength continuation in z = (x, u), u the
+   parameter scaled to [0, 1] over its range (in log lambda for a range
+   of a decade or more): an Euler predictor along the unit tangent, Newton
+   on R = 0 in the plane through the prediction normal to the tangent,
+   and step control.  Along a branch four test functions are watched,
+   as AUTO-07p watches them: the tangent's u component (a fold, LP), the
+   determinant of the augmented Jacobian [R_x R_u; t'] (a branch point,
+   BP), and from the Floquet multipliers det (M + I) (period doubling, PD)
+   and det M - 1 while they are complex (a torus, NS); a sign change is
+   located by Brent's method on the arclength.  At a BP the second branch
+   leaves along the null vector of [R_x R_u] orthogonal to the tangent
+   (from GSL's SVD).  Branches start at both ends of the range and at
+   every seed orbit no branch passes through. */
+#include <config.h>
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_roots.h>
+#include "internal.h"
+#include "sim.h"
+
+#define ZMAX (2 * AJ_HB_MAX_HARMONICS + 2)
+#define MAX_CORRECT 8           /* Newton steps of one correction */
+#define FD_STEP 1e-6            /* in u, for R_u by central differences */
+#define LOCATE_TOL 1e-11        /* arclength, for an event's location */
+#define MAX_ANGLE 0.15          /* rad between successive tangents */
+
+const char *const aj_event_names[] = { "-", "LP", "BP", "PD", "NS", NULL };
+const char *const aj_branch_start_names[] = { "the range's low end", "the range's high end",
+                                              "a seed orbit", "a branch point", NULL };
+const char *const aj_branch_end_names[] = { "reaches the end of the range",
+                                            "leaves the joint's range",
+                                            "closes on itself", "joins a known branch point",
+                                            "stalls (no step converges)", "reaches its point limit",
+                                            "needs more harmonics than the workspace holds",
+                                            NULL };
+
+enum { TEST_LP, TEST_BP, TEST_PD, TEST_NS, NTESTS };
+static const aj_event test_event[NTESTS] = { AJ_EVENT_LP, AJ_EVENT_BP, AJ_EVENT_PD, AJ_EVENT_NS };
+
+/* A point on a branch: the series (h harmonics at n samples, x = z[0..m-1],
+   u = z[m], m = 2h + 1), its unit tangent, test functions and orbit. */
+typedef struct
+{
+  size_t h, n;
+  double z[ZMAX], t[ZMAX];
+  int bp_sign;                  /* the augmented Jacobian's determinant: sign */
+  double bp_lndet;              /* and log modulus */
+  double test[NTESTS];
+  aj_steady st;
+} state;
+
+typedef struct
+{
+  double value;
+  size_t nharm;
+  double x[2 * AJ_MAX_HARMONICS + 1];
+} seed;
+
+struct aj_cont
+{
+  aj_hb *hb;
+  size_t hmax;
+  double *a, *jx, *r, *rp, *rm, *rhs, *dz;   /* (ZMAX)^2, its m x m block, ZMAX */
+  gsl_permutation *perm;
+  gsl_matrix *svd_v;
+  gsl_vector *svd_s, *svd_w;
+  aj_params p;                  /* the model at the current u */
+  aj_cont_options o;
+  aj_steady_options so;
+  double acc, lo_theta, hi_theta;
+  size_t ratio;                 /* samples per harmonic */
+  int log_scale;
+  aj_cont_point *pts;
+  double **zs;                  /* every point's z, for the on-branch test */
+  size_t *hs, npts, cap;
+  aj_cont_branch *br;
+  size_t nbr, brcap;
+  state *bps;                   /* branch points found, and whether followed */
+  int *bp_done;
+  size_t nbp, bpcap;
+  seed *seeds;
+  size_t nseeds, seedcap;
+  unsigned long evals;
+};
+
+void
+aj_cont_options_default (aj_cont_options *o)
+{
+  *o = (aj_cont_options) { .param = "freq", .min = 1, .max = 40, .accuracy = 1e-8,
+                           .ds = 0.01, .ds_min = 1e-7, .ds_max = 0.05, .max_points = 5000,
+                           .max_branches = 64, .branch_switch = 1, .spin_limit = M_PI };
+}
+
+aj_cont *
+aj_cont_alloc (size_t hmax)
+{
+  if (hmax < 1 || hmax > AJ_HB_MAX_HARMONICS)
+    return NULL;
+  aj_cont *c = calloc (1, sizeof *c);
+  if (c == NULL)
+    return NULL;
+  c->hmax = hmax;
+  c->hb = aj_hb_alloc (hmax);
+  size_t zm = 2 * hmax + 2;
+  c->a = malloc (zm * zm * sizeof *c->a);
+  c->jx = malloc (zm * zm * sizeof *c->jx);
+  double **v[] = { &c->r, &c->rp, &c->rm, &c->rhs, &c->dz };
+  int ok = c->hb && c->a && c->jx;
+  for (size_t i = 0; i < sizeof v / sizeof *v; i++)
+    ok = ok && (*v[i] = malloc (zm * sizeof **v[i])) != NULL;
+  c->perm = gsl_permutation_alloc (zm);
+  c->svd_v = gsl_matrix_alloc (zm, zm);
+  c->svd_s = gsl_vector_alloc (zm);
+  c->svd_w = gsl_vector_alloc (zm);
+  if (!ok || !c->perm || !c->svd_v || !c->svd_s || !c->svd_w)
+    {
+      aj_cont_free (c);
+      return NULL;
+    }
+  return c;
+}
+
+static void
+clear_points (aj_cont *c)
+{
+  for (size_t i = 0; i < c->npts; i++)
+    free (c->zs[i]);
+  c->npts = 0;
+  c->nbr = 0;
+  c->nbp = 0;
+}
+
+void
+aj_cont_free (aj_cont *c)
+{
+  if (c == NULL)
+    return;
+  clear_points (c);
+  aj_hb_free (c->hb);
+  double *v[] = { c->a, c->jx, c->r, c->rp, c->rm, c->rhs, c->dz };
+  for (size_t i = 0; i < sizeof v / sizeof *v; i++)
+    free (v[i]);
+  gsl_permutation_free (c->perm);
+  gsl_matrix_free (c->svd_v);
+  gsl_vector_free (c->svd_s);
+  gsl_vector_free (c->svd_w);
+  free (c->pts);
+  free (c->zs);
+  free (c->hs);
+  free (c->br);
+  free (c->bps);
+  free (c->bp_done);
+  free (c->seeds);
+  free (c);
+}
+
+/* Grow *ARR (of *CAP elements of SIZE) to hold N. */
+static int
+reserve (void *arr, size_t *cap, size_t n, size_t size)
+{
+  if (n <= *cap)
+    return AJ_OK;
+  size_t want = *cap ? 2 * *cap : 16;
+  while (want < n)
+    want *= 2;
+  void *p = realloc (*(void **) arr, want * size);
+  if (p == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  *(void **) arr = p;
+  *cap = want;
+  return AJ_OK;
+}
+
+int
+aj_cont_seed (aj_cont *c, double value, const aj_harmonic h[], size_t nharm)
+{
+  if (nharm < 1 || nharm > AJ_MAX_HARMONICS || !isfinite (value))
+    AJ_FAIL (GSL_EINVAL);
+  if (reserve (&c->seeds, &c->seedcap, c->nseeds + 1, sizeof *c->seeds))
+    AJ_FAIL (GSL_ENOMEM);
+  seed *s = &c->seeds[c->nseeds++];
+  s->value = value;
+  s->nharm = nharm;
+  /* harmonics relative to sin (n tau): theta = a cos + b sin, a = cos_coef */
+  s->x[0] = h[0].cos_coef;
+  for (size_t k = 1; k <= nharm; k++)
+    s->x[2 * k - 1] = h[k].cos_coef, s->x[2 * k] = h[k].sin_coef;
+  return AJ_OK;
+}
+
+size_t
+aj_cont_count (const aj_cont *c)
+{
+  return c->npts;
+}
+
+const aj_cont_point *
+aj_cont_get (const aj_cont *c, size_t i)
+{
+  return i < c->npts ? &c->pts[i] : NULL;
+}
+
+size_t
+aj_cont_branches (const aj_cont *c)
+{
+  return c->nbr;
+}
+
+const aj_cont_branch *
+aj_cont_branch_get (const aj_cont *c, size_t b)
+{
+  return b < c->nbr ? &c->br[b] : NULL;
+}
+
+unsigned long
+aj_cont_evals (const aj_cont *c)
+{
+  return c->evals;
+}
+
+/* ------------------------------------------------------------ the system */
+
+static double
+value_of (const aj_cont *c, double u)
+{
+  const aj_cont_options *o = &c->o;
+  return c->log_scale ? o->min * pow (o->max / o->min, u) : o->min + u * (o->max - o->min);
+}
+
+static double
+u_of (const aj_cont *c, double v)
+{
+  const aj_cont_options *o = &c->o;
+  return c->log_scale ? log (v / o->min) / log (o->max / o->min) : (v - o->min) / (o->max - o->min);
+}
+
+static int
+set_u (aj_cont *c, double u)
+{
+  return aj_params_set (&c->p, c->o.param, value_of (c, u));
+}
+
+static int
+residual (aj_cont *c, size_t h, size_t n, const double z[], double u, double r[], double *jac)
+{
+  int status = set_u (c, u);
+  if (status)
+    return status;
+  status = aj__hb_eval (c->hb, &c->p, h, n, z, r, jac);
+  c->evals += n;
+  return status;
+}
+
+/* The augmented matrix [R_x R_u; NORMAL'] at Z into c->a, R into c->r. */
+static int
+augmented (aj_cont *c, size_t h, size_t n, const double z[], const double normal[])
+{
+  size_t m = 2 * h + 1, w = m + 1;
+  double u = z[m];
+  int status = residual (c, h, n, z, u + FD_STEP, c->rp, NULL);
+  if (!status)
+    status = residual (c, h, n, z, u - FD_STEP, c->rm, NULL);
+  if (!status)
+    status = residual (c, h, n, z, u, c->r, c->jx);
+  if (status)
+    return status;
+  for (size_t i = 0; i < m; i++)
+    {
+      memcpy (c->a + i * w, c->jx + i * m, m * sizeof *c->a);
+      c->a[i * w + m] = (c->rp[i] - c->rm[i]) / (2 * FD_STEP);
+    }
+  memcpy (c->a + m * w, normal, w * sizeof *c->a);
+  return AJ_OK;
+}
+
+static int
+lu_solve (aj_cont *c, size_t w, const double b[], double x[], int *sign)
+{
+  gsl_matrix_view a = gsl_matrix_view_array (c->a, w, w);
+  gsl_permutation perm = { w, c->perm->data };
+  gsl_vector_const_view bv = gsl_vector_const_view_array (b, w);
+  gsl_vector_view xv = gsl_vector_view_array (x, w);
+  int s;
+  if (gsl_linalg_LU_decomp (&a.matrix, &perm, &s))
+    AJ_FAIL (AJ_ENOBALANCE);
+  for (size_t i = 0; i < w; i++)
+    if (c->a[i * w + i] == 0)
+      AJ_FAIL (AJ_ENOBALANCE);   /* singular: no unique correction */
+  if (gsl_linalg_LU_solve (&a.matrix, &perm, &bv.vector, &xv.vector))
+    AJ_FAIL (AJ_ENOBALANCE);
+  if (sign)
+    *sign = s;
+  return AJ_OK;
+}
+
+static double
+dot (const double a[], const double b[], size_t w)
+{
+  double s = 0;
+  for (size_t i = 0; i < w; i++)
+    s += a[i] * b[i];
+  return s;
+}
+
+static double
+norm_inf (const double a[], size_t w)
+{
+  double s = 0;
+  for (size_t i = 0; i < w; i++)
+    s = fmax (s, fabs (a[i]));
+  return s;
+}
+
+/* Newton from the prediction ZP in the plane through it normal to NORMAL:
+   S->z on the branch (S->h, S->n set). */
+static int
+correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int maxit)
+{
+  size_t m = 2 * s->h + 1, w = m + 1;
+  double tol = 1e-2 * c->acc, last = INFINITY;
+  int strict = maxit <= MAX_CORRECT;
+  if (s->z != zp)
+    memcpy (s->z, zp, w * sizeof *zp);
+  for (int it = 0; it < maxit; it++)
+    {
+      int status = augmented (c, s->h, s->n, s->z, normal);
+      if (status)
+        return status;
+      memcpy (c->rhs, c->r, m * sizeof *c->rhs);
+      double off = 0;
+      for (size_t i = 0; i < w; i++)
+        off += normal[i] * (s->z[i] - zp[i]);
+      c->rhs[m] = off;
+      if ((status = lu_solve (c, w, c->rhs, c->dz, NULL)))
+        return status;
+      for (size_t i = 0; i < w; i++)
+        s->z[i] -= c->dz[i];
+      double step = norm_inf (c->dz, w);
+      if (!isfinite (step) || (strict && it >= 2 && step > 0.5 * last))
+        AJ_FAIL (AJ_ENOBALANCE);   /* not converging quadratically: smaller steps */
+      if (step <= tol)
+        return AJ_OK;
+      last = step;
+    }
+  AJ_FAIL (AJ_ENOBALANCE);
+}
+
+static int
+correct (aj_cont *c, state *s, const double zp[], const double normal[])
+{
+  return correct_n (c, s, zp, normal, MAX_CORRECT);
+}
+
+/* The unit tangent at S (oriented along PREV), the BP test's determinant. */
+static int
+tangent (aj_cont *c, state *s, const double prev[])
+{
+  size_t m = 2 * s->h + 1, w = m + 1;
+  int status = augmented (c, s->h, s->n, s->z, prev);
+  if (status)
+    return status;
+  memset (c->rhs, 0, w * sizeof *c->rhs);
+  c->rhs[m] = 1;
+  int sign;
+  if ((status = lu_solve (c, w, c->rhs, s->t, &sign)))
+    return status;
+  gsl_matrix_view a = gsl_matrix_view_array (c->a, w, w);
+  double len = sqrt (dot (s->t, s->t, w));
+  for (size_t i = 0; i < w; i++)
+    s->t[i] /= len;
+  /* det [R_x R_u; t'] has the sign of det [R_x R_u; prev'] (both are the
+     cofactor vector, parallel to t, dotted with a vector along t) */
+  s->bp_sign = gsl_linalg_LU_sgndet (&a.matrix, sign);
+  s->bp_lndet = gsl_linalg_LU_lndet (&a.matrix);
+  s->test[TEST_LP] = s->t[m];
+  return AJ_OK;
+}
+
+/* The orbit of S measured, its Floquet tests. */
+static int
+measure (aj_cont *c, state *s)
+{
+  int status = set_u (c, s->z[2 * s->h + 1]);
+  if (!status)
+    status = aj__hb_adopt (c->hb, &c->p, s->h, s->n, s->z);
+  unsigned long ev = 0;
+  if (!status)
+    status = aj__hb_measure (c->hb, &c->so, &s->st, &ev);
+  c->evals += ev;
+  if (status)
+    return status;
+  gsl_complex tr = gsl_complex_add (s->st.floquet[0], s->st.floquet[1]);
+  gsl_complex det = gsl_complex_mul (s->st.floquet[0], s->st.floquet[1]);
+  double trr = GSL_REAL (tr), detr = GSL_REAL (det);
+  s->test[TEST_PD] = 1 + trr + detr;
+  s->test[TEST_NS] = trr * trr < 4 * detr ? detr - 1 : NAN;
+  return AJ_OK;
+}
+
+static int
+leaves (const aj_cont *c, const state *s)
+{
+  return !(s->st.max <= c->hi_theta && s->st.min >= c->lo_theta);
+}
+
+/* The sum of the top two harmonics' amplitudes. */
+static double
+top2 (const double x[], size_t h)
+{
+  double top = hypot (x[2 * h - 1], x[2 * h]);
+  return h >= 2 ? top + hypot (x[2 * h - 3], x[2 * h - 2]) : top;
+}
+
+/* S and its tangent at H harmonics (more, zero-padded; u moves up). */
+static void
+resize (state *s, size_t h)
+{
+  size_t m = 2 * s->h + 1, m2 = 2 * h + 1;
+  if (h == s->h)
+    return;
+  double u = s->z[m], tu = s->t[m];
+  for (size_t i = m; i < m2; i++)
+    s->z[i] = 0, s->t[i] = 0;
+  s->z[m2] = u, s->t[m2] = tu;
+  s->h = h;
+}
+
+static size_t
+samples (const aj_cont *c, size_t h)
+{
+  return aj__hb_samples_for (h, c->ratio);
+}
+
+/* ----------------------------------------------------------- the output */
+
+static int
+store (aj_cont *c, const state *s, unsigned branch, aj_event ev)
+{
+  size_t w = 2 * s->h + 2;
+  if (reserve (&c->pts, &c->cap, c->npts + 1, sizeof *c->pts))
+    AJ_FAIL (GSL_ENOMEM);
+  size_t cap = c->cap;
+  /* zs and hs follow pts' capacity */
+  double **zs = realloc (c->zs, cap * sizeof *zs);
+  if (zs == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->zs = zs;
+  size_t *hs = realloc (c->hs, cap * sizeof *hs);
+  if (hs == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->hs = hs;
+  if ((c->zs[c->npts] = malloc (w * sizeof (double))) == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  memcpy (c->zs[c->npts], s->z, w * sizeof (double));
+  c->hs[c->npts] = s->h;
+  aj_cont_point *pt = &c->pts[c->npts++];
+  pt->branch = branch;
+  pt->value = value_of (c, s->z[w - 1]);
+  pt->event = ev;
+  pt->stable = s->st.floquet_max < 1;
+  pt->nharm = s->h;
+  pt->steady = s->st;
+  return AJ_OK;
+}
+
+/* ------------------------------------------------------------ locating */
+
+struct locate
+{
+  aj_cont *c;
+  const state *a;
+  state *s;
+  int test;                     /* TEST_*, or -1: u at BOUND */
+  double bound;
+  int status;
+};
+
+/* The test function along the step S from A (predicted along a->t, the
+   plane normal to it), as the step itself was corrected. */
+static double
+along (double ds, void *arg)
+{
+  struct locate *l = arg;
+  aj_cont *c = l->c;
+  const state *a = l->a;
+  state *s = l->s;
+  size_t w = 2 * a->h + 2;
+  double zp[ZMAX];
+  for (size_t i = 0; i < w; i++)
+    zp[i] = a->z[i] + ds * a->t[i];
+  s->h = a->h, s->n = a->n;
+  int status = correct (c, s, zp, a->t);
+  if (!status && l->test >= 0)
+    status = tangent (c, s, a->t);
+  if (!status && (l->test == TEST_PD || l->test == TEST_NS))
+    status = measure (c, s);
+  if (status)
+    {
+      l->status = status;
+      return NAN;
+    }
+  if (l->test < 0)
+    return s->z[w - 1] - l->bound;
+  if (l->test == TEST_BP)
+    return s->bp_sign * exp (fmin (s->bp_lndet - a->bp_lndet, 700));
+  return s->test[l->test];
+}
+
+/* Where TEST (or u - BOUND) changes sign between A (arclength 0) and
+   B (DS): S there, measured; *AT its arclength. */
+static int
+locate (aj_cont *c, const state *a, double ds, int test, double bound, state *s, double *at)
+{
+  struct locate l = { c, a, s, test, bound, AJ_OK };
+  gsl_function f = { along, &l };
+  gsl_root_fsolver *solver = gsl_root_fsolver_alloc (gsl_root_fsolver_brent);
+  if (solver == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  double lo = 0, hi = ds, root = ds / 2;
+  int status = GSL_CONTINUE;
+  gsl_error_handler_t *old = gsl_set_error_handler_off ();
+  if (gsl_root_fsolver_set (solver, &f, lo, hi) == GSL_SUCCESS)
+    for (int it = 0; it < 100 && status == GSL_CONTINUE; it++)
+      {
+        if (gsl_root_fsolver_iterate (solver))
+          break;
+        root = gsl_root_fsolver_root (solver);
+        lo = gsl_root_fsolver_x_lower (solver);
+        hi = gsl_root_fsolver_x_upper (solver);
+        status = gsl_root_test_interval (lo, hi, LOCATE_TOL, 0);
+      }
+  gsl_set_error_handler (old);
+  gsl_root_fsolver_free (solver);
+  /* A point the corrector cannot reach (at a BP itself the augmented
+     Jacobian is singular) stops the iteration: the nearest it reached. */
+  l.test = test < 0 ? -1 : TEST_LP;     /* the point itself, fully */
+  double tries[3] = { root, lo, hi };
+  int k = 0;
+  for (; k < 3; k++)
+    {
+      l.status = AJ_OK;
+      along (tries[k], &l);
+      if (l.status == AJ_OK)
+        break;
+    }
+  if (l.status)
+    return l.status;
+  root = tries[k];
+  if (test < 0 && (status = tangent (c, s, a->t)))
+    return status;
+  *at = root;
+  return measure (c, s);
+}
+
+/* ----------------------------------------------------------- following */
+
+static int
+same_point (const double za[], size_t ha, const double zb[], size_t hb, double tol)
+{
+  size_t h = ha > hb ? ha : hb;
+  for (size_t i = 0; i < 2 * h + 1; i++)
+    {
+      double va = i < 2 * ha + 1 ? za[i] : 0, vb = i < 2 * hb + 1 ? zb[i] : 0;
+      if (fabs (va - vb) > tol)
+        return 0;
+    }
+  return fabs (za[2 * ha + 1] - zb[2 * hb + 1]) <= tol;
+}
+
+/* The known branch point S coincides with, or -1. */
+static long
+known_bp (const aj_cont *c, const state *s)
+{
+  for (size_t i = 0; i < c->nbp; i++)
+    if (same_point (c->bps[i].z, c->bps[i].h, s->z, s->h, 1e-5))
+      return (long) i;
+  return -1;
+}
+
+static int
+add_bp (aj_cont *c, const state *s, int done)
+{
+  if (reserve (&c->bps, &c->bpcap, c->nbp + 1, sizeof *c->bps))
+    AJ_FAIL (GSL_ENOMEM);
+  int *d = realloc (c->bp_done, c->bpcap * sizeof *d);
+  if (d == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->bp_done = d;
+  c->bps[c->nbp] = *s;
+  c->bp_done[c->nbp++] = done;
+  return AJ_OK;
+}
+
+/* A step from A of DS into B: corrected, tangent, measured; the harmonics
+   grown while the top two exceed half the accuracy. */
+static int
+step (aj_cont *c, const state *a, double ds, state *b)
+{
+  size_t w = 2 * a->h + 2;
+  double zp[ZMAX];
+  for (size_t i = 0; i < w; i++)
+    zp[i] = a->z[i] + ds * a->t[i];
+  b->h = a->h, b->n = a->n;
+  int status = correct (c, b, zp, a->t);
+  if (!status)
+    status = tangent (c, b, a->t);
+  if (status)
+    return status;
+  if (acos (fmin (1, dot (a->t, b->t, w))) > MAX_ANGLE)
+    AJ_FAIL (AJ_ENOBALANCE);    /* too sharp a turn: a smaller step */
+  return measure (c, b);
+}
+
+/* The point ST with more harmonics, if its top ones need them; A (the
+   previous point) grown alike.  1 when it grew. */
+static int
+grow (aj_cont *c, state *a, state *st, int *grew)
+{
+  *grew = 0;
+  while (top2 (st->z, st->h) > c->acc / 2 && st->h < c->hmax)
+    {
+      size_t h = st->h + (st->h / 2 > 2 ? st->h / 2 : 2);
+      h = h > c->hmax ? c->hmax : h;
+      state *s[2] = { a, st };
+      for (int i = 0; i < 2; i++)
+        {
+          resize (s[i], h);
+          s[i]->n = samples (c, h);
+          double zp[ZMAX], t[ZMAX];
+          memcpy (zp, s[i]->z, (2 * h + 2) * sizeof *zp);
+          memcpy (t, s[i]->t, (2 * h + 2) * sizeof *t);
+          int status = correct (c, s[i], zp, t);
+          if (!status)
+            status = tangent (c, s[i], t);
+          if (!status)
+            status = measure (c, s[i]);
+          if (status)
+            return status;
+        }
+      *grew = 1;
+    }
+  return AJ_OK;
+}
+
+struct event
+{
+  double at;
+  int test;
+  state s;
+};
+
+static int
+by_arclength (const void *a, const void *b)
+{
+  double x = ((const struct event *) a)->at, y = ((const struct event *) b)->at;
+  return x < y ? -1 : x > y;
+}
+
+/* Follow the branch from START (its tangent the direction) as branch
+   number BRANCH, storing START and every point after it. */
+static int
+follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long from_bp)
+{
+  if (reserve (&c->br, &c->brcap, c->nbr + 1, sizeof *c->br))
+    AJ_FAIL (GSL_ENOMEM);
+  aj_cont_branch *br = &c->br[c->nbr++];
+  *br = (aj_cont_branch) { .start = from, .first = c->npts, .value = value_of (c, start->z[2 * start->h + 1]) };
+  state *a = malloc (sizeof *a), *b = malloc (sizeof *b);
+  struct event *ev = malloc (NTESTS * sizeof *ev);
+  int status = a && b && ev ? AJ_OK : aj__fail (GSL_ENOMEM);
+  if (status)
+    goto done;
+  *a = *start;
+  if ((status = store (c, a, branch, AJ_EVENT_NONE)))
+    goto done;
+  double ds = c->o.ds;
+  size_t count = 1;
+  br->end = AJ_BRANCH_POINTS;
+  while (count < c->o.max_points)
+    {
+      status = step (c, a, ds, b);
+      if (status == AJ_ENOBALANCE || status == GSL_EDOM)
+        {
+          ds /= 2;
+          if (ds < c->o.ds_min)
+            {
+              br->end = AJ_BRANCH_STALLS;
+              status = AJ_OK;
+              break;
+            }
+          continue;
+        }
+      if (status)
+        break;
+      int grew;
+      if ((status = grow (c, a, b, &grew)))
+        break;
+      if (top2 (b->z, b->h) > c->acc / 2)
+        {
+          br->end = AJ_BRANCH_HARMONICS;   /* b is not within the accuracy */
+          break;
+        }
+      size_t m = 2 * b->h + 1;
+      /* Events between a and b, in order. */
+      size_t nev = 0;
+      for (int k = 0; k < NTESTS; k++)
+        {
+          int change = k == TEST_BP ? a->bp_sign != b->bp_sign
+                                    : (a->test[k] < 0) != (b->test[k] < 0)
+                                      && !isnan (a->test[k]) && !isnan (b->test[k]);
+          if (!change)
+            continue;
+          ev[nev].test = k;
+          if ((status = locate (c, a, ds, k, 0, &ev[nev].s, &ev[nev].at)))
+            break;
+          nev++;
+        }
+      if (status && status != GSL_ENOMEM)
+        {
+          /* an event that could not be located: try a smaller step */
+          ds /= 2;
+          status = AJ_OK;
+          if (ds < c->o.ds_min)
+            {
+              br->end = AJ_BRANCH_STALLS;
+              break;
+            }
+          continue;
+        }
+      if (status)
+        break;
+      qsort (ev, nev, sizeof *ev, by_arclength);
+      /* The range's end inside this step ends the branch there. */
+      double u = b->z[m], bound = u > 1 ? 1 : u < 0 ? 0 : NAN;
+      double end_at = INFINITY;
+      state *endp = NULL;
+      if (!isnan (bound))
+        {
+          endp = b;
+          state *e = malloc (sizeof *e);
+          if (e == NULL)
+            {
+              status = aj__fail (GSL_ENOMEM);
+              break;
+            }
+          if ((status = locate (c, a, ds, -1, bound, e, &end_at)) == AJ_OK)
+            *b = *e;
+          free (e);
+          if (status)
+            break;
+        }
+      int joined = 0;
+      for (size_t i = 0; i < nev && ev[i].at <= end_at; i++)
+        {
+          if (leaves (c, &ev[i].s))
+            break;
+          if ((status = store (c, &ev[i].s, branch, test_event[ev[i].test])))
+            goto done;
+          br->events++;
+          if (ev[i].test == TEST_BP)
+            {
+              long k = known_bp (c, &ev[i].s);
+              if (k >= 0 && k != from_bp)
+                {
+                  joined = 1;
+                  c->bp_done[k] = 1;
+                  break;
+                }
+              if (k < 0 && (status = add_bp (c, &ev[i].s, 0)))
+                goto done;
+            }
+        }
+      if (joined)
+        {
+          br->end = AJ_BRANCH_JOINS;
+          break;
+        }
+      if (leaves (c, b))
+        {
+          br->end = AJ_BRANCH_LEAVES;
+          break;
+        }
+      if ((status = store (c, b, branch, AJ_EVENT_NONE)))
+        break;
+      count++;
+      if (endp)
+        {
+          br->end = AJ_BRANCH_RANGE;
+          break;
+        }
+      if (count > 10 && same_point (b->z, b->h, start->z, start->h, ds))
+        {
+          br->end = AJ_BRANCH_CLOSED;
+          break;
+        }
+      /* Step control: grow while Newton is easy and the turn gentle. */
+      ds = fmin (ds * (grew ? 1 : 1.4), c->o.ds_max);
+      state *t = a;
+      a = b, b = t;
+    }
+done:
+  br->count = c->npts - br->first;
+  br->value_end = c->npts > 0 ? c->pts[c->npts - 1].value : NAN;
+  free (a);
+  free (b);
+  free (ev);
+  return status;
+}
+
+/* ---------------------------------------------------------- the starts */
+
+/* Newton at fixed u from S->z (its harmonics grown as needed). */
+static int
+natural (aj_cont *c, state *s)
+{
+  size_t w = 2 * s->h + 2;
+  double e[ZMAX] = { 0 };
+  e[w - 1] = 1;
+  for (;;)
+    {
+      w = 2 * s->h + 2;
+      memset (e, 0, sizeof e);
+      e[w - 1] = 1;
+      double zp[ZMAX];
+      memcpy (zp, s->z, w * sizeof *zp);
+      int status = correct_n (c, s, zp, e, 40);
+      if (!status)
+        status = tangent (c, s, e);
+      if (status)
+        return status;
+      if (!(top2 (s->z, s->h) > c->acc / 2 && s->h < c->hmax))
+        return measure (c, s);
+      size_t h = s->h + (s->h / 2 > 2 ? s->h / 2 : 2);
+      resize (s, h > c->hmax ? c->hmax : h);
+      s->n = samples (c, s->h);
+    }
+}
+
+/* Is S on a branch already found?  Newton at S's u from the nearer end of
+   every stored segment that brackets it. */
+static int
+on_branch (aj_cont *c, const state *s)
+{
+  size_t w = 2 * s->h + 2;
+  double u = s->z[w - 1];
+  state *t = malloc (sizeof *t);
+  if (t == NULL)
+    return 0;
+  int found = 0;
+  for (size_t i = 0; i + 1 < c->npts && !found; i++)
+    {
+      if (c->pts[i].branch != c->pts[i + 1].branch)
+        continue;
+      double ua = c->zs[i][2 * c->hs[i] + 1], ub = c->zs[i + 1][2 * c->hs[i + 1] + 1];
+      if (!(fmin (ua, ub) <= u && u <= fmax (ua, ub)))
+        continue;
+      size_t j = fabs (ua - u) <= fabs (ub - u) ? i : i + 1;
+      t->h = c->hs[j];
+      memcpy (t->z, c->zs[j], (2 * t->h + 2) * sizeof *t->z);
+      resize (t, t->h > s->h ? t->h : s->h);
+      t->n = samples (c, t->h);
+      t->z[2 * t->h + 1] = u;
+      if (natural (c, t) == AJ_OK)
+        found = same_point (t->z, t->h, s->z, s->h, fmax (100 * c->acc, 1e-6));
+    }
+  free (t);
+  return found;
+}
+
+/* The tangent at S of a start: along +u (DIR 1) or -u (-1). */
+static int
+start_tangent (aj_cont *c, state *s, int dir)
+{
+  size_t w = 2 * s->h + 2;
+  double e[ZMAX] = { 0 };
+  e[w - 1] = 1;
+  int status = tangent (c, s, e);
+  if (status)
+    return status;
+  if (dir * s->t[w - 1] < 0)
+    {
+      for (size_t i = 0; i < w; i++)
+        s->t[i] = -s->t[i];
+      s->bp_sign = -s->bp_sign;   /* det [R_x R_u; t'] is linear in t */
+    }
+  s->test[TEST_LP] = s->t[w - 1];
+  return AJ_OK;
+}
+
+/* The orbit at an end of the range by harmonic balance from the linear
+   solution. */
+static int
+solve_end (aj_cont *c, double u, state *s)
+{
+  int status = set_u (c, u);
+  if (status)
+    return status;
+  aj_hb_options ho;
+  aj_hb_options_default (&ho);
+  ho.accuracy = c->acc;
+  ho.hmax = c->hmax;
+  aj_hb_info info;
+  status = aj_hb_solve (c->hb, &c->p, &ho, &info);
+  c->evals += info.evals;
+  if (status)
+    return status;
+  size_t h, n;
+  const double *x = aj__hb_series (c->hb, &h, &n);
+  s->h = h, s->n = n;
+  if (c->ratio == 0)
+    c->ratio = n / h;
+  memcpy (s->z, x, (2 * h + 1) * sizeof *x);
+  s->z[2 * h + 1] = u;
+  return natural (c, s);
+}
+
+/* Both branches leaving the branch point BP along the null vector of
+   [R_x R_u] orthogonal to its tangent. */
+static int
+switch_from (aj_cont *c, size_t k, const state *bp, unsigned *branch)
+{
+  size_t m = 2 * bp->h + 1, w = m + 1;
+  int status = augmented (c, bp->h, bp->n, bp->z, bp->t);
+  if (status)
+    return status;
+  memset (c->a + m * w, 0, w * sizeof *c->a);   /* [A; 0]: square */
+  gsl_matrix_view a = gsl_matrix_view_array (c->a, w, w);
+  gsl_matrix_view v = gsl_matrix_submatrix (c->svd_v, 0, 0, w, w);
+  gsl_vector_view sv = gsl_vector_subvector (c->svd_s, 0, w);
+  gsl_vector_view wv = gsl_vector_subvector (c->svd_w, 0, w);
+  if (gsl_linalg_SV_decomp (&a.matrix, &v.matrix, &sv.vector, &wv.vector))
+    AJ_FAIL (AJ_ENOBALANCE);
+  /* The two smallest singular values' vectors span the null space. */
+  double p1[ZMAX], p2[ZMAX], dir[ZMAX];
+  for (size_t i = 0; i < w; i++)
+    p1[i] = gsl_matrix_get (&v.matrix, i, w - 2), p2[i] = gsl_matrix_get (&v.matrix, i, w - 1);
+  double d1 = dot (p1, bp->t, w), d2 = dot (p2, bp->t, w);
+  for (size_t i = 0; i < w; i++)
+    dir[i] = d2 * p1[i] - d1 * p2[i];
+  double len = sqrt (dot (dir, dir, w));
+  if (!(len > 0))
+    AJ_FAIL (AJ_ENOBALANCE);
+  for (size_t i = 0; i < w; i++)
+    dir[i] /= len;
+  state *s = malloc (sizeof *s);
+  if (s == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  double eps = fmax (c->o.ds, 10 * c->o.ds_min);
+  for (int sgn = 1; sgn >= -1 && status == AJ_OK; sgn -= 2)
+    {
+      double zp[ZMAX], nrm[ZMAX];
+      for (size_t i = 0; i < w; i++)
+        zp[i] = bp->z[i] + sgn * eps * dir[i], nrm[i] = sgn * dir[i];
+      s->h = bp->h, s->n = bp->n;
+      if (correct (c, s, zp, nrm) || tangent (c, s, nrm) || measure (c, s) || leaves (c, s))
+        continue;               /* no second branch on this side */
+      if (c->nbr >= c->o.max_branches)
+        break;
+      /* (the BP itself, where [R_x R_u; t'] is singular, is the first
+         branch's row) */
+      status = follow (c, s, ++*branch, AJ_BRANCH_FROM_BP, (long) k);
+    }
+  free (s);
+  return status;
+}
+
+/* Both branches leaving branch point K along the null vector of
+   [R_x R_u] orthogonal to its tangent. */
+static int
+switch_at (aj_cont *c, size_t k, unsigned *branch)
+{
+  /* a copy: following may find branch points (and move c->bps) */
+  state *bp = malloc (sizeof *bp);
+  if (bp == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  *bp = c->bps[k];
+  int status = switch_from (c, k, bp, branch);
+  free (bp);
+  return status;
+}
+
+/* Follow from a start S in direction DIR (both ways when DIR is 0: the
+   branch's first half, -u, reversed, then the second). */
+static int
+follow_start (aj_cont *c, state *s, int dir, aj_branch_start from, unsigned *branch)
+{
+  if (c->nbr >= c->o.max_branches)
+    return AJ_OK;
+  int status = start_tangent (c, s, dir ? dir : -1);
+  if (status)
+    return status;
+  size_t first = c->npts;
+  if ((status = follow (c, s, ++*branch, from, -1)) || dir)
+    return status;
+  /* reverse the first half in place; then go on from the seed along +u */
+  size_t last = c->npts - 1;
+  for (size_t i = first, j = last; i < j; i++, j--)
+    {
+      aj_cont_point tp = c->pts[i];
+      c->pts[i] = c->pts[j], c->pts[j] = tp;
+      double *tz = c->zs[i];
+      c->zs[i] = c->zs[j], c->zs[j] = tz;
+      size_t th = c->hs[i];
+      c->hs[i] = c->hs[j], c->hs[j] = th;
+    }
+  aj_cont_branch back = c->br[--c->nbr];
+  /* the seed (now last) is the second half's first point: drop one copy */
+  free (c->zs[--c->npts]);
+  state *t = malloc (sizeof *t);
+  if (t == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  *t = *s;
+  if ((status = start_tangent (c, t, 1)) == AJ_OK)
+    status = follow (c, t, *branch, from, -1);
+  free (t);
+  aj_cont_branch *br = &c->br[c->nbr - 1];
+  br->first = back.first;
+  br->count = c->npts - back.first;
+  br->events += back.events;
+  br->value = c->pts[back.first].value;
+  br->start_end = back.end;
+  return status;
+}
+
+int
+aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
+             const aj_steady_options *so)
+{
+  double v;
+  if (aj_params_get (p, o->param, &v) || !(o->min < o->max) || !isfinite (o->min)
+      || !isfinite (o->max) || !(o->accuracy > 0) || !(o->ds_min > 0 && o->ds_min <= o->ds
+                                                      && o->ds <= o->ds_max)
+      || o->max_points < 2 || !(o->spin_limit > 0) || so->nharm < 1
+      || so->nharm > AJ_MAX_HARMONICS)
+    AJ_FAIL (GSL_EINVAL);
+  int status = aj_params_check (p, NULL);
+  if (status)
+    return status;
+  clear_points (c);
+  c->p = *p;
+  c->o = *o;
+  c->so = *so;
+  c->acc = o->accuracy;
+  c->ratio = 0;
+  c->evals = 0;
+  c->log_scale = o->min > 0 && o->max / o->min >= 10;
+  c->lo_theta = p->theta_rest - o->spin_limit;
+  c->hi_theta = p->theta_rest + o->spin_limit;
+  unsigned branch = 0;
+  state *s = malloc (sizeof *s);
+  if (s == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  /* Both ends, then every seed no branch passes through. */
+  for (int end = 0; end < 2 && status == AJ_OK; end++)
+    {
+      if (solve_end (c, end, s) != AJ_OK || leaves (c, s) || (end == 1 && on_branch (c, s)))
+        continue;
+      status = follow_start (c, s, end ? -1 : 1, end ? AJ_BRANCH_FROM_MAX : AJ_BRANCH_FROM_MIN,
+                             &branch);
+    }
+  for (size_t i = 0; i < c->nseeds && status == AJ_OK; i++)
+    {
+      const seed *sd = &c->seeds[i];
+      double u = u_of (c, sd->value);
+      if (!(u >= 0 && u <= 1))
+        continue;
+      if (c->ratio == 0)
+        c->ratio = 8;
+      s->h = sd->nharm;
+      s->n = samples (c, s->h);
+      memcpy (s->z, sd->x, (2 * s->h + 1) * sizeof *s->z);
+      s->z[2 * s->h + 1] = u;
+      if (natural (c, s) != AJ_OK || leaves (c, s) || on_branch (c, s))
+        continue;
+      status = follow_start (c, s, 0, AJ_BRANCH_FROM_SEED, &branch);
+    }
+  /* Branch switching, until no branch point is left unfollowed. */
+  for (size_t k = 0; o->branch_switch && k < c->nbp && status == AJ_OK; k++)
+    if (!c->bp_done[k])
+      {
+        c->bp_done[k] = 1;
+        status = switch_at (c, k, &branch);
+      }
+  free (s);
+  c->nseeds = 0;
+  return status;
+}
