@@ -31,6 +31,10 @@
 #define FD_STEP 1e-6            /* in u, for R_u by central differences */
 #define LOCATE_TOL 1e-11        /* arclength, for an event's location */
 #define MAX_ANGLE 0.15          /* rad between successive tangents */
+#define EVENT_MULTIPLIER_TOL 1e-3   /* a located PD's multiplier from -1: the
+                                       Floquet tolerance (1e-7 on the trace)
+                                       amplified near the event, with room */
+#define FLOQUET_REL_TOL 1e-7        /* hb.c's Floquet tolerance on the trace */
 
 const char *const aj_event_names[] = { "-", "LP", "BP", "PD", "NS", NULL };
 const char *const aj_branch_start_names[] = { "the range's low end", "the range's high end",
@@ -89,6 +93,8 @@ struct aj_cont
   seed *seeds;
   size_t nseeds, seedcap;
   unsigned long evals;
+  int lu_fresh, lu_sign;        /* c->a holds the corrector's last LU, with */
+  double lu_normal[ZMAX];       /* this last row */
 };
 
 void
@@ -265,6 +271,7 @@ augmented (aj_cont *c, size_t h, size_t n, const double z[], const double normal
 {
   size_t m = 2 * h + 1, w = m + 1;
   double u = z[m];
+  c->lu_fresh = 0;
   int status = residual (c, h, n, z, u + FD_STEP, c->rp, NULL);
   if (!status)
     status = residual (c, h, n, z, u - FD_STEP, c->rm, NULL);
@@ -339,7 +346,7 @@ correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int m
       for (size_t i = 0; i < w; i++)
         off += normal[i] * (s->z[i] - zp[i]);
       c->rhs[m] = off;
-      if ((status = lu_solve (c, w, c->rhs, c->dz, NULL)))
+      if ((status = lu_solve (c, w, c->rhs, c->dz, &c->lu_sign)))
         return status;
       for (size_t i = 0; i < w; i++)
         s->z[i] -= c->dz[i];
@@ -347,7 +354,12 @@ correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int m
       if (!isfinite (step) || (strict && it >= 2 && step > 0.5 * last))
         AJ_FAIL (AJ_ENOBALANCE);   /* not converging quadratically: smaller steps */
       if (step <= tol)
-        return AJ_OK;
+        {
+          /* the factorisation, a step of at most tol away, serves the tangent */
+          c->lu_fresh = 1;
+          memcpy (c->lu_normal, normal, w * sizeof *normal);
+          return AJ_OK;
+        }
       last = step;
     }
   AJ_FAIL (AJ_ENOBALANCE);
@@ -364,15 +376,21 @@ static int
 tangent (aj_cont *c, state *s, const double prev[])
 {
   size_t m = 2 * s->h + 1, w = m + 1;
-  int status = augmented (c, s->h, s->n, s->z, prev);
-  if (status)
-    return status;
   memset (c->rhs, 0, w * sizeof *c->rhs);
   c->rhs[m] = 1;
-  int sign;
-  if ((status = lu_solve (c, w, c->rhs, s->t, &sign)))
-    return status;
+  int sign, status;
   gsl_matrix_view a = gsl_matrix_view_array (c->a, w, w);
+  if (c->lu_fresh && memcmp (c->lu_normal, prev, w * sizeof *prev) == 0)
+    {
+      gsl_permutation perm = { w, c->perm->data };
+      gsl_vector_view b = gsl_vector_view_array (c->rhs, w), x = gsl_vector_view_array (s->t, w);
+      if (gsl_linalg_LU_solve (&a.matrix, &perm, &b.vector, &x.vector))
+        AJ_FAIL (AJ_ENOBALANCE);
+      sign = c->lu_sign;
+    }
+  else if ((status = augmented (c, s->h, s->n, s->z, prev))
+           || (status = lu_solve (c, w, c->rhs, s->t, &sign)))
+    return status;
   double len = sqrt (dot (s->t, s->t, w));
   for (size_t i = 0; i < w; i++)
     s->t[i] /= len;
@@ -650,6 +668,27 @@ grow (aj_cont *c, state *a, state *st, int *grew)
   return AJ_OK;
 }
 
+/* A sign change of the PD or NS test is a bifurcation only if a
+   multiplier is on the unit circle there (at -1, or a complex pair of
+   modulus 1): a real multiplier passing through infinity (an orbit near a
+   saddle, its monodromy beyond what the Floquet integration resolves)
+   changes the sign too. */
+static int
+genuine (const state *s, int test)
+{
+  const gsl_complex *mu = s->st.floquet;
+  /* The second multiplier is det M / the first: beyond this the first's
+     error (the Floquet tolerance times its size) swamps it. */
+  if (test == TEST_PD && !(s->st.floquet_max <= EVENT_MULTIPLIER_TOL / FLOQUET_REL_TOL))
+    return 0;
+  if (test == TEST_PD)
+    return fmin (gsl_complex_abs (gsl_complex_add_real (mu[0], 1)),
+                 gsl_complex_abs (gsl_complex_add_real (mu[1], 1))) <= EVENT_MULTIPLIER_TOL;
+  if (test == TEST_NS)
+    return fabs (gsl_complex_abs (mu[0]) - 1) <= EVENT_MULTIPLIER_TOL;
+  return 1;
+}
+
 struct event
 {
   double at;
@@ -721,7 +760,8 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
           ev[nev].test = k;
           if ((status = locate (c, a, ds, k, 0, &ev[nev].s, &ev[nev].at)))
             break;
-          nev++;
+          if (genuine (&ev[nev].s, k))
+            nev++;
         }
       if (status && status != GSL_ENOMEM)
         {

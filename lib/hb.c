@@ -805,11 +805,13 @@ monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
       expm2 (om, e);
       double n0 = e[0] * m[0] + e[1] * m[2], n1 = e[0] * m[1] + e[1] * m[3];
       double n2 = e[2] * m[0] + e[3] * m[2], n3 = e[2] * m[1] + e[3] * m[3];
+      /* rescaled by a power of two (exact) when M drifts from order 1 */
       double big = fmax (fmax (fabs (n0), fabs (n1)), fmax (fabs (n2), fabs (n3)));
-      if (!(big > 0 && isfinite (big)))
-        big = 1;
-      m[0] = n0 / big, m[1] = n1 / big, m[2] = n2 / big, m[3] = n3 / big;
-      *logscale += log (big);
+      int ex = 0;
+      if (big > 0 && isfinite (big) && (big > 0x1p64 || big < 0x1p-64))
+        frexp (big, &ex);
+      m[0] = ldexp (n0, -ex), m[1] = ldexp (n1, -ex), m[2] = ldexp (n2, -ex), m[3] = ldexp (n3, -ex);
+      *logscale += ex * M_LN2;
     }
 }
 
