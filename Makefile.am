@@ -50,7 +50,7 @@ tests_libtap_a_SOURCES = tests/tap.c tests/tap.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
-	tests/t-relax tests/t-map tests/t-shooting tests/t-hb tests/t-dimless tests/t-step tests/t-window \
+	tests/t-relax tests/t-map tests/t-shooting tests/t-hb tests/t-cont tests/t-dimless tests/t-step tests/t-window \
 	tests/t-point tests/t-physical tests/t-spin
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
@@ -68,6 +68,7 @@ tests_t_point_LDADD = $(TEST_LDADD)
 tests_t_map_LDADD = $(TEST_LDADD)
 tests_t_shooting_LDADD = $(TEST_LDADD)
 tests_t_hb_LDADD = $(TEST_LDADD)
+tests_t_cont_LDADD = $(TEST_LDADD)
 tests_t_dimless_LDADD = $(TEST_LDADD)
 tests_t_spin_LDADD = $(TEST_LDADD)
 # the window's aj__ functions are not exported: the test compiles its own

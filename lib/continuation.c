@@ -22,7 +22,6 @@
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
-#include <gsl/gsl_roots.h>
 #include "internal.h"
 #include "sim.h"
 
@@ -491,90 +490,122 @@ store (aj_cont *c, const state *s, unsigned branch, aj_event ev)
 
 /* ------------------------------------------------------------ locating */
 
-struct locate
-{
-  aj_cont *c;
-  const state *a;
-  state *s;
-  int test;                     /* TEST_*, or -1: u at BOUND */
-  double bound;
-  int status;
-};
-
-/* The test function along the step S from A (predicted along a->t, the
-   plane normal to it), as the step itself was corrected. */
+/* The value of TEST at S (the BP test relative to REF's determinant;
+   TEST < 0: u - BOUND). */
 static double
-along (double ds, void *arg)
+test_value (const state *s, int test, double bound, const state *ref)
 {
-  struct locate *l = arg;
-  aj_cont *c = l->c;
-  const state *a = l->a;
-  state *s = l->s;
-  size_t w = 2 * a->h + 2;
-  double zp[ZMAX];
-  for (size_t i = 0; i < w; i++)
-    zp[i] = a->z[i] + ds * a->t[i];
-  s->h = a->h, s->n = a->n;
-  int status = correct (c, s, zp, a->t);
-  if (!status && l->test >= 0)
-    status = tangent (c, s, a->t);
-  if (!status && (l->test == TEST_PD || l->test == TEST_NS))
-    status = measure (c, s);
-  if (status)
-    {
-      l->status = status;
-      return NAN;
-    }
-  if (l->test < 0)
-    return s->z[w - 1] - l->bound;
-  if (l->test == TEST_BP)
-    return s->bp_sign * exp (fmin (s->bp_lndet - a->bp_lndet, 700));
-  return s->test[l->test];
+  if (test < 0)
+    return s->z[2 * s->h + 1] - bound;
+  if (test == TEST_BP)
+    return s->bp_sign * exp (fmin (s->bp_lndet - ref->bp_lndet, 700));
+  return s->test[test];
 }
 
-/* Where TEST (or u - BOUND) changes sign between A (arclength 0) and
-   B (DS): S there, measured; *AT its arclength. */
+/* A probe DS along FROM's tangent: corrected (near a BP Newton converges
+   only linearly, the plane meeting both branches there: more steps, no
+   rate demanded), its tangent, and measured when TEST needs it (or
+   ALWAYS). */
 static int
-locate (aj_cont *c, const state *a, double ds, int test, double bound, state *s, double *at)
+probe (aj_cont *c, const state *from, double ds, int test, int always, state *s)
 {
-  struct locate l = { c, a, s, test, bound, AJ_OK };
-  gsl_function f = { along, &l };
-  gsl_root_fsolver *solver = gsl_root_fsolver_alloc (gsl_root_fsolver_brent);
-  if (solver == NULL)
-    AJ_FAIL (GSL_ENOMEM);
-  double lo = 0, hi = ds, root = ds / 2;
-  int status = GSL_CONTINUE;
-  gsl_error_handler_t *old = gsl_set_error_handler_off ();
-  if (gsl_root_fsolver_set (solver, &f, lo, hi) == GSL_SUCCESS)
-    for (int it = 0; it < 100 && status == GSL_CONTINUE; it++)
-      {
-        if (gsl_root_fsolver_iterate (solver))
-          break;
-        root = gsl_root_fsolver_root (solver);
-        lo = gsl_root_fsolver_x_lower (solver);
-        hi = gsl_root_fsolver_x_upper (solver);
-        status = gsl_root_test_interval (lo, hi, LOCATE_TOL, 0);
-      }
-  gsl_set_error_handler (old);
-  gsl_root_fsolver_free (solver);
-  /* A point the corrector cannot reach (at a BP itself the augmented
-     Jacobian is singular) stops the iteration: the nearest it reached. */
-  l.test = test < 0 ? -1 : TEST_LP;     /* the point itself, fully */
-  double tries[3] = { root, lo, hi };
-  int k = 0;
-  for (; k < 3; k++)
+  size_t w = 2 * from->h + 2;
+  double zp[ZMAX];
+  for (size_t i = 0; i < w; i++)
+    zp[i] = from->z[i] + ds * from->t[i];
+  s->h = from->h, s->n = from->n;
+  int status = correct_n (c, s, zp, from->t, 4 * MAX_CORRECT + 1);
+  if (!status)
+    status = tangent (c, s, from->t);
+  if (!status && (always || test == TEST_PD || test == TEST_NS))
+    status = measure (c, s);
+  return status;
+}
+
+/* Where TEST (or u - BOUND) changes sign between A (arclength 0) and B
+   (DS): S there, measured; *AT its arclength from A.  Regula falsi with
+   the Illinois rule on a bracket [lo, hi] whose ends are points on the
+   branch; each probe is stepped from the bracket's lower end along its
+   own tangent.  (Not a root finder on a fixed function of the arclength
+   from A: near a branch point the plane through a far prediction meets
+   the other branch too, and the corrector may land on it.) */
+static int
+locate (aj_cont *c, const state *a, const state *b, double ds, int test, double bound,
+        state *s, double *at)
+{
+  state *lo = malloc (sizeof *lo), *hi = malloc (sizeof *hi);
+  if (lo == NULL || hi == NULL)
     {
-      l.status = AJ_OK;
-      along (tries[k], &l);
-      if (l.status == AJ_OK)
-        break;
+      free (lo);
+      free (hi);
+      AJ_FAIL (GSL_ENOMEM);
     }
-  if (l.status)
-    return l.status;
-  root = tries[k];
-  if (test < 0 && (status = tangent (c, s, a->t)))
-    return status;
-  *at = root;
+  *lo = *a, *hi = *b;
+  double s_lo = 0, s_hi = ds;
+  double f_lo = test_value (lo, test, bound, a), f_hi = test_value (hi, test, bound, a);
+  int side = 0, status = AJ_OK;
+  for (int it = 0; it < 200 && s_hi - s_lo > LOCATE_TOL; it++)
+    {
+      double wdt = s_hi - s_lo, x = (s_lo * f_hi - s_hi * f_lo) / (f_hi - f_lo);
+      if (!(x >= s_lo + 0.01 * wdt && x <= s_hi - 0.01 * wdt))
+        x = s_lo + 0.5 * wdt;
+      status = probe (c, lo, x - s_lo, test, 0, s);
+      if (status)
+        {
+          x = s_lo + 0.5 * wdt;
+          if ((status = probe (c, lo, x - s_lo, test, 0, s)))
+            break;
+        }
+      double fx = test_value (s, test, bound, a);
+      if ((fx < 0) == (f_lo < 0))
+        {
+          *lo = *s, s_lo = x, f_lo = fx;
+          if (side == -1)
+            f_hi /= 2;
+          side = -1;
+        }
+      else
+        {
+          *hi = *s, s_hi = x, f_hi = fx;
+          if (side == 1)
+            f_lo /= 2;
+          side = 1;
+        }
+    }
+  /* The root by a last false position on the raw values at the bracket's
+     ends (the ends are 1e-11 apart, or as close as the corrector gets to
+     a BP, where Newton fails: about 1e-6 at rtol 1e-9), the point there
+     corrected, or interpolated between the ends where the corrector
+     cannot reach it (a BP: between two points 1e-6 apart the
+     interpolation is off by 1e-12).  The BP's direction is the chord from
+     A to B, the branch's secant across it: at the BP itself the tangent
+     solve is singular. */
+  f_lo = test_value (lo, test, bound, a), f_hi = test_value (hi, test, bound, a);
+  double q = f_hi != f_lo ? f_lo / (f_lo - f_hi) : 0.5;
+  q = q < 0 ? 0 : q > 1 ? 1 : q;
+  *at = s_lo + q * (s_hi - s_lo);
+  if (test == TEST_BP || probe (c, lo, *at - s_lo, test, 0, s) != AJ_OK)
+    {
+      size_t w = 2 * lo->h + 2;
+      *s = *lo;
+      for (size_t i = 0; i < w; i++)
+        s->z[i] = lo->z[i] + q * (hi->z[i] - lo->z[i]);
+      if (test < 0)
+        s->z[w - 1] = bound;
+    }
+  if (test == TEST_BP)
+    {
+      size_t w = 2 * a->h + 2;
+      double len = 0;
+      for (size_t i = 0; i < w; i++)
+        s->t[i] = b->z[i] - a->z[i], len += s->t[i] * s->t[i];
+      for (size_t i = 0; i < w; i++)
+        s->t[i] /= sqrt (len);
+    }
+  free (lo);
+  free (hi);
+  if (status && s_hi - s_lo > 1e-4 * ds)
+    return status;              /* no bracket to speak of */
   return measure (c, s);
 }
 
@@ -758,7 +789,7 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
           if (!change)
             continue;
           ev[nev].test = k;
-          if ((status = locate (c, a, ds, k, 0, &ev[nev].s, &ev[nev].at)))
+          if ((status = locate (c, a, b, ds, k, 0, &ev[nev].s, &ev[nev].at)))
             break;
           if (genuine (&ev[nev].s, k))
             nev++;
@@ -791,7 +822,7 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
               status = aj__fail (GSL_ENOMEM);
               break;
             }
-          if ((status = locate (c, a, ds, -1, bound, e, &end_at)) == AJ_OK)
+          if ((status = locate (c, a, b, ds, -1, bound, e, &end_at)) == AJ_OK)
             *b = *e;
           free (e);
           if (status)
@@ -876,8 +907,10 @@ natural (aj_cont *c, state *s)
         status = tangent (c, s, e);
       if (status)
         return status;
-      if (!(top2 (s->z, s->h) > c->acc / 2 && s->h < c->hmax))
+      if (!(top2 (s->z, s->h) > c->acc / 2))
         return measure (c, s);
+      if (s->h >= c->hmax)
+        AJ_FAIL (AJ_ENOBALANCE);   /* not within the accuracy */
       size_t h = s->h + (s->h / 2 > 2 ? s->h / 2 : 2);
       resize (s, h > c->hmax ? c->hmax : h);
       s->n = samples (c, s->h);
