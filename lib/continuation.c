@@ -648,8 +648,7 @@ add_bp (aj_cont *c, const state *s, int done)
   return AJ_OK;
 }
 
-/* A step from A of DS into B: corrected, tangent, measured; the harmonics
-   grown while the top two exceed half the accuracy. */
+/* A step from A of DS into B: corrected, its tangent. */
 static int
 step (aj_cont *c, const state *a, double ds, state *b)
 {
@@ -665,11 +664,11 @@ step (aj_cont *c, const state *a, double ds, state *b)
     return status;
   if (acos (fmin (1, dot (a->t, b->t, w))) > MAX_ANGLE)
     AJ_FAIL (AJ_ENOBALANCE);    /* too sharp a turn: a smaller step */
-  return measure (c, b);
+  return AJ_OK;
 }
 
 /* The point ST with more harmonics, if its top ones need them; A (the
-   previous point) grown alike.  1 when it grew. */
+   previous point) grown alike; *GREW 1 when they grew. */
 static int
 grow (aj_cont *c, state *a, state *st, int *grew)
 {
@@ -686,11 +685,10 @@ grow (aj_cont *c, state *a, state *st, int *grew)
           double zp[ZMAX], t[ZMAX];
           memcpy (zp, s[i]->z, (2 * h + 2) * sizeof *zp);
           memcpy (t, s[i]->t, (2 * h + 2) * sizeof *t);
+          /* (A keeps its measurement: only its BP test depends on the size) */
           int status = correct (c, s[i], zp, t);
           if (!status)
             status = tangent (c, s[i], t);
-          if (!status)
-            status = measure (c, s[i]);
           if (status)
             return status;
         }
@@ -778,6 +776,8 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
           br->end = AJ_BRANCH_HARMONICS;   /* b is not within the accuracy */
           break;
         }
+      if ((status = measure (c, b)))
+        break;
       size_t m = 2 * b->h + 1;
       /* Events between a and b, in order. */
       size_t nev = 0;
@@ -786,7 +786,9 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
           int change = k == TEST_BP ? a->bp_sign != b->bp_sign
                                     : (a->test[k] < 0) != (b->test[k] < 0)
                                       && !isnan (a->test[k]) && !isnan (b->test[k]);
-          if (!change)
+          /* a PD or NS only where the multipliers are resolved at an end */
+          if (!change || (k >= TEST_PD && !(fmin (a->st.floquet_max, b->st.floquet_max)
+                                            <= EVENT_MULTIPLIER_TOL / FLOQUET_REL_TOL)))
             continue;
           ev[nev].test = k;
           if ((status = locate (c, a, b, ds, k, 0, &ev[nev].s, &ev[nev].at)))

@@ -838,8 +838,10 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
       memcpy (m1, m2, sizeof m1);
       l0 = l1, l1 = l2;
       /* A fourth-order method: the finer result is off by about a
-         fifteenth of the change, and the extrapolation by far less. */
-      if ((fabs (tr2 - tr1) <= 15 * FLOQUET_TOL && fabs (det2 - det1) <= 15 * FLOQUET_TOL)
+         fifteenth of the change, and the extrapolation by far less.  The
+         trace relative to its size when above 1 (an orbit near a saddle). */
+      if ((fabs (tr2 - tr1) <= 15 * FLOQUET_TOL * fmax (1, fabs (tr2))
+           && fabs (det2 - det1) <= 15 * FLOQUET_TOL)
           || k >= FLOQUET_MAX_STEPS || 2 * k > hb->nmax)
         break;
     }
