@@ -92,11 +92,12 @@ parse_over (const char *arg)
     aj_cli_usage_error (&cli, "--over wants NAME:MIN:MAX, not '%s'", arg);
   memcpy (over_name, arg, (size_t) (c1 - arg));
   over_name[c1 - arg] = 0;
-  double v;
-  aj_params p;
-  aj_params_default (&p);
-  if (aj_params_get (&p, over_name, &v) != AJ_OK)
-    aj_cli_usage_error (&cli, "--over: no model parameter '%s'", over_name);
+  int known = 0;
+  for (int i = 0; aj_axis_names[i]; i++)
+    known |= strcmp (aj_axis_names[i], over_name) == 0;
+  if (!known)
+    aj_cli_usage_error (&cli, "--over: no parameter '%s' (eta_a eta_fl eta_ext eta_eff eta_p mu_j "
+                        "mu_m gamma inertia lmin freq amplitude)", over_name);
   char lo[64], hi[64];
   size_t n1 = (size_t) (c2 - c1 - 1);
   if (n1 >= sizeof lo || strlen (c2 + 1) >= sizeof hi)
@@ -173,7 +174,8 @@ grid_value (double lo, double hi, long i, long n)
 static void
 at_value (aj_params *p, double v)
 {
-  if (aj_params_set (p, over_name, v) != AJ_OK)
+  if ((strcmp (over_name, "eta_eff") == 0 ? aj_params_set_eta_eff (p, v)
+                                          : aj_params_set (p, over_name, v)) != AJ_OK)
     aj_cli_die (&cli, GSL_EDOM, "setting the continued parameter");
 }
 
@@ -193,7 +195,7 @@ continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, dou
   co.ds_max = max_step;
   co.ds = fmin (co.ds, max_step);
   co.ds_min = fmin (co.ds_min, co.ds);
-  aj_cont *c = aj_cont_alloc (AJ_HB_MAX_HARMONICS / 2);
+  aj_cont *c = aj_cont_alloc (AJ_HB_MAX_HARMONICS);
   /* Seeds: the attractors a sweep from the linear orbit finds on the grid
      (harmonics to 32: Newton's start). */
   aj_steady_options seed_o = *so;

@@ -27,6 +27,8 @@
 
 #define ZMAX (2 * AJ_HB_MAX_HARMONICS + 2)
 #define MAX_CORRECT 8           /* Newton steps of one correction */
+#define MAX_CHORD 30            /* chord steps, before Newton takes over */
+#define CHORD_RATE 0.8          /* the contraction they must show */
 #define FD_STEP 1e-6            /* in u, for R_u by central differences */
 #define LOCATE_TOL 1e-11        /* arclength, for an event's location */
 #define MAX_ANGLE 0.15          /* rad between successive tangents */
@@ -34,6 +36,9 @@
                                        Floquet tolerance (1e-7 on the trace)
                                        amplified near the event, with room */
 #define FLOQUET_REL_TOL 1e-7        /* hb.c's Floquet tolerance on the trace */
+#define COARSE_MULTIPLIER 1e6       /* beyond it a branch's multipliers are
+                                       computed coarsely: the small one is
+                                       noise, the large one says unstable */
 
 const char *const aj_event_names[] = { "-", "LP", "BP", "PD", "NS", NULL };
 const char *const aj_branch_start_names[] = { "the range's low end", "the range's high end",
@@ -92,6 +97,9 @@ struct aj_cont
   seed *seeds;
   size_t nseeds, seedcap;
   unsigned long evals;
+  int coarse;                   /* the branch's last multipliers beyond resolving */
+  double *keep;                 /* the last tangent's factorisation, for the */
+  size_t *keep_perm, keep_w;    /* corrector's chord steps (keep_w 0: none) */
   int lu_fresh, lu_sign;        /* c->a holds the corrector's last LU, with */
   double lu_normal[ZMAX];       /* this last row */
 };
@@ -117,8 +125,10 @@ aj_cont_alloc (size_t hmax)
   size_t zm = 2 * hmax + 2;
   c->a = malloc (zm * zm * sizeof *c->a);
   c->jx = malloc (zm * zm * sizeof *c->jx);
+  c->keep = malloc (zm * zm * sizeof *c->keep);
+  c->keep_perm = malloc (zm * sizeof *c->keep_perm);
   double **v[] = { &c->r, &c->rp, &c->rm, &c->rhs, &c->dz };
-  int ok = c->hb && c->a && c->jx;
+  int ok = c->hb && c->a && c->jx && c->keep && c->keep_perm;
   for (size_t i = 0; i < sizeof v / sizeof *v; i++)
     ok = ok && (*v[i] = malloc (zm * sizeof **v[i])) != NULL;
   c->perm = gsl_permutation_alloc (zm);
@@ -150,9 +160,10 @@ aj_cont_free (aj_cont *c)
     return;
   clear_points (c);
   aj_hb_free (c->hb);
-  double *v[] = { c->a, c->jx, c->r, c->rp, c->rm, c->rhs, c->dz };
+  double *v[] = { c->a, c->jx, c->r, c->rp, c->rm, c->rhs, c->dz, c->keep };
   for (size_t i = 0; i < sizeof v / sizeof *v; i++)
     free (v[i]);
+  free (c->keep_perm);
   gsl_permutation_free (c->perm);
   gsl_matrix_free (c->svd_v);
   gsl_vector_free (c->svd_s);
@@ -247,10 +258,17 @@ u_of (const aj_cont *c, double v)
   return c->log_scale ? log (v / o->min) / log (o->max / o->min) : (v - o->min) / (o->max - o->min);
 }
 
+/* P's parameter NAME at V (eta_eff: both muscles, as aj-map's axis). */
+static int
+set_param (aj_params *p, const char *name, double v)
+{
+  return strcmp (name, "eta_eff") == 0 ? aj_params_set_eta_eff (p, v) : aj_params_set (p, name, v);
+}
+
 static int
 set_u (aj_cont *c, double u)
 {
-  return aj_params_set (&c->p, c->o.param, value_of (c, u));
+  return set_param (&c->p, c->o.param, value_of (c, u));
 }
 
 static int
@@ -327,6 +345,43 @@ norm_inf (const double a[], size_t w)
 
 /* Newton from the prediction ZP in the plane through it normal to NORMAL:
    S->z on the branch (S->h, S->n set). */
+/* Chord steps from ZP with the last tangent's factorisation (the
+   Jacobian of a point a step away): residuals only, no Jacobian and no
+   factorisation, each far cheaper than a factorisation (at 128 harmonics
+   a hundredth of one).  0 when they converge to the tolerance TOL,
+   contracting by CHORD_RATE a step at least. */
+static int
+chord (aj_cont *c, state *s, const double zp[], const double normal[], double tol)
+{
+  size_t m = 2 * s->h + 1, w = m + 1;
+  if (c->keep_w != w)
+    return 1;
+  gsl_matrix_view k = gsl_matrix_view_array (c->keep, w, w);
+  gsl_permutation perm = { w, c->keep_perm };
+  gsl_vector_view b = gsl_vector_view_array (c->rhs, w), x = gsl_vector_view_array (c->dz, w);
+  double last = INFINITY;
+  for (int it = 0; it < MAX_CHORD; it++)
+    {
+      if (residual (c, s->h, s->n, s->z, s->z[m], c->rhs, NULL))
+        return 1;
+      double off = 0;
+      for (size_t i = 0; i < w; i++)
+        off += normal[i] * (s->z[i] - zp[i]);
+      c->rhs[m] = off;
+      if (gsl_linalg_LU_solve (&k.matrix, &perm, &b.vector, &x.vector))
+        return 1;
+      for (size_t i = 0; i < w; i++)
+        s->z[i] -= c->dz[i];
+      double step = norm_inf (c->dz, w);
+      if (!isfinite (step) || step > CHORD_RATE * last)
+        return 1;
+      if (step <= tol * (1 - CHORD_RATE))   /* the error left: below tol */
+        return 0;
+      last = step;
+    }
+  return 1;
+}
+
 static int
 correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int maxit)
 {
@@ -335,6 +390,10 @@ correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int m
   int strict = maxit <= MAX_CORRECT;
   if (s->z != zp)
     memcpy (s->z, zp, w * sizeof *zp);
+  c->lu_fresh = 0;
+  if (chord (c, s, zp, normal, tol) == 0)
+    return AJ_OK;
+  memcpy (s->z, zp, w * sizeof *zp);
   for (int it = 0; it < maxit; it++)
     {
       int status = augmented (c, s->h, s->n, s->z, normal);
@@ -397,11 +456,15 @@ tangent (aj_cont *c, state *s, const double prev[])
      cofactor vector, parallel to t, dotted with a vector along t) */
   s->bp_sign = gsl_linalg_LU_sgndet (&a.matrix, sign);
   s->bp_lndet = gsl_linalg_LU_lndet (&a.matrix);
+  memcpy (c->keep, c->a, w * w * sizeof *c->a);
+  memcpy (c->keep_perm, c->perm->data, w * sizeof *c->keep_perm);
+  c->keep_w = w;
   s->test[TEST_LP] = s->t[m];
   return AJ_OK;
 }
 
-/* The orbit of S measured, its Floquet tests. */
+/* The orbit of S measured, its Floquet tests; in one coarse pass when the
+   last point's multipliers were beyond resolving (c->coarse). */
 static int
 measure (aj_cont *c, state *s)
 {
@@ -410,7 +473,7 @@ measure (aj_cont *c, state *s)
     status = aj__hb_adopt (c->hb, &c->p, s->h, s->n, s->z);
   unsigned long ev = 0;
   if (!status)
-    status = aj__hb_measure (c->hb, &c->so, &s->st, &ev);
+    status = aj__hb_measure (c->hb, &c->so, c->coarse, &s->st, &ev);
   c->evals += ev;
   if (status)
     return status;
@@ -584,18 +647,29 @@ locate (aj_cont *c, const state *a, const state *b, double ds, int test, double 
   double q = f_hi != f_lo ? f_lo / (f_lo - f_hi) : 0.5;
   q = q < 0 ? 0 : q > 1 ? 1 : q;
   *at = s_lo + q * (s_hi - s_lo);
-  if (test == TEST_BP || probe (c, lo, *at - s_lo, test, 0, s) != AJ_OK)
+  size_t w = 2 * lo->h + 2;
+  if (test < 0)
     {
-      size_t w = 2 * lo->h + 2;
+      /* the range's end exactly: Newton at u = BOUND from the interpolation */
+      double zp[ZMAX], e[ZMAX] = { 0 };
+      for (size_t i = 0; i < w; i++)
+        zp[i] = lo->z[i] + q * (hi->z[i] - lo->z[i]);
+      zp[w - 1] = bound, e[w - 1] = 1;
+      *s = *lo;
+      status = correct_n (c, s, zp, e, 4 * MAX_CORRECT + 1);
+      if (!status)
+        status = tangent (c, s, a->t);
+      if (status)
+        *s = *lo, s_hi = INFINITY;   /* fails below */
+    }
+  else if (test == TEST_BP || probe (c, lo, *at - s_lo, test, 0, s) != AJ_OK)
+    {
       *s = *lo;
       for (size_t i = 0; i < w; i++)
         s->z[i] = lo->z[i] + q * (hi->z[i] - lo->z[i]);
-      if (test < 0)
-        s->z[w - 1] = bound;
     }
   if (test == TEST_BP)
     {
-      size_t w = 2 * a->h + 2;
       double len = 0;
       for (size_t i = 0; i < w; i++)
         s->t[i] = b->z[i] - a->z[i], len += s->t[i] * s->t[i];
@@ -776,7 +850,10 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
           br->end = AJ_BRANCH_HARMONICS;   /* b is not within the accuracy */
           break;
         }
-      if ((status = measure (c, b)))
+      c->coarse = !(a->st.floquet_max <= COARSE_MULTIPLIER);
+      status = measure (c, b);
+      c->coarse = 0;
+      if (status)
         break;
       size_t m = 2 * b->h + 1;
       /* Events between a and b, in order. */
@@ -864,6 +941,7 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
       if ((status = store (c, b, branch, AJ_EVENT_NONE)))
         break;
       count++;
+
       if (endp)
         {
           br->end = AJ_BRANCH_RANGE;
@@ -1109,8 +1187,8 @@ int
 aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
              const aj_steady_options *so)
 {
-  double v;
-  if (aj_params_get (p, o->param, &v) || !(o->min < o->max) || !isfinite (o->min)
+  aj_params probe = *p;
+  if (o->param == NULL || set_param (&probe, o->param, o->min) == GSL_EINVAL || !(o->min < o->max) || !isfinite (o->min)
       || !isfinite (o->max) || !(o->accuracy > 0) || !(o->ds_min > 0 && o->ds_min <= o->ds
                                                       && o->ds <= o->ds_max)
       || o->max_points < 2 || !(o->spin_limit > 0) || so->nharm < 1
@@ -1126,6 +1204,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
   c->acc = o->accuracy;
   c->ratio = 0;
   c->evals = 0;
+  c->keep_w = 0;
   c->log_scale = o->min > 0 && o->max / o->min >= 10;
   c->lo_theta = p->theta_rest - o->spin_limit;
   c->hi_theta = p->theta_rest + o->spin_limit;

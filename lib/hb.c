@@ -869,20 +869,34 @@ aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
   if (status)
     return status;
   unsigned long fevals = 0;
-  status = aj__hb_measure (hb, so, out, &fevals);
+  status = aj__hb_measure (hb, so, 0, out, &fevals);
   info->evals += fevals;
   out->newton = info->newton;
   return status;
 }
 
 int
-aj__hb_measure (aj_hb *hb, const aj_steady_options *so, aj_steady *out, unsigned long *evals)
+aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *out,
+                unsigned long *evals)
 {
   if (so->nharm < 1 || so->nharm > AJ_MAX_HARMONICS)
     AJ_FAIL (GSL_EINVAL);
   const aj_params *p = &hb->p;
   double mono[4];
-  int status = aj_hb_floquet (hb, mono, evals);
+  int status = AJ_OK;
+  if (coarse)
+    {
+      /* one pass at the series' own resolution */
+      unsigned long before = hb->evals;
+      double ls;
+      monodromy (hb, hb->n < 32 ? 16 : hb->n / 2, mono, &ls);
+      for (int q = 0; q < 4; q++)
+        mono[q] *= exp (ls);
+      if (evals)
+        *evals = hb->evals - before;
+    }
+  else
+    status = aj_hb_floquet (hb, mono, evals);
   if (status)
     return status;
   aj__steady_multipliers (mono, out);

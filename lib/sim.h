@@ -50,11 +50,13 @@ int aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *
    the residual and Jacobian of the series X of H harmonics at N samples
    (a power of two >= 4 H) for P; X adopted as the orbit found (then
    aj_hb_floquet, aj_hb_state, aj_hb_harmonics see it); the orbit's
-   measurement as aj_hb_steady makes it (*EVALS: Floquet's evaluations). */
+   measurement as aj_hb_steady makes it (*EVALS: Floquet's evaluations;
+   COARSE: the monodromy in one pass at the series' resolution, not
+   refined, for an orbit whose multipliers cannot be resolved anyway). */
 int aj__hb_eval (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[],
                  double r[], double *jac);
 int aj__hb_adopt (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[]);
-int aj__hb_measure (aj_hb *hb, const aj_steady_options *so, aj_steady *out,
+int aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *out,
                     unsigned long *evals);
 /* The series last solved for or adopted (NULL if none), and its size. */
 const double *aj__hb_series (const aj_hb *hb, size_t *h, size_t *n);
