@@ -132,6 +132,8 @@ shell_tests += tests/cli-identity.sh tests/cli-params.sh
 shell_tests += tests/cli-physical.sh
 # the joint's range for steady states (--spin-limit)
 shell_tests += tests/cli-spin.sh
+# branches of periodic orbits (aj-sweep --continue)
+shell_tests += tests/cli-continue.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -41,7 +41,18 @@ usage (int status)
           "Sweep:\n"
           "      --fmin F         lowest frequency (0.01)\n"
           "      --fmax F         highest frequency (100)\n"
-          "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
+          "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n"
+          "Branches (the rows then follow branches of periodic orbits, stable and\n"
+          "unstable, a blank line between branches, with the columns branch, stable\n"
+          "(1: every Floquet multiplier inside the unit circle) and event (-, LP a\n"
+          "fold, BP a branch point, PD period doubling, NS a torus; on its own row at\n"
+          "the located value) at the end; the --points grid's steady states seed\n"
+          "branches the range's ends do not reach):\n"
+          "      --continue       continuation of the harmonic-balance orbit over f\n"
+          "      --over NAME:MIN:MAX  over a parameter of aj-map's axes instead, at\n"
+          "                       --fmin (its first column is then NAME)\n"
+          "      --branch-switch yes|no  follow the crossing branch at each BP (yes)\n"
+          "      --max-step DS    largest step along a branch (0.05)\n\n",
           cli.prog);
   aj_cli_help_records (stdout);
   aj_cli_help (&cli, stdout);
@@ -311,6 +322,8 @@ main (int argc, char **argv)
   aj_cli_ready (&cli, argc, argv);
 
   aj_params p = cli.p;
+  if (continuing && strcmp (over_name, "freq") != 0)
+    p.freq = fmin;              /* --over continues at --fmin */
   aj_steady_options so;
   aj_cli_steady_options (&cli, &p, &so);
   so.floquet = 1;

@@ -57,6 +57,10 @@ ALT='
 --fmin 0.7
 --fmax 1.3
 --points 3
+--continue
+--over freq:0.5:0.9 --continue
+--branch-switch no --continue
+--max-step 0.1 --continue
 --input fl
 --export ss
 --periods 2

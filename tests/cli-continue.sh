@@ -1,0 +1,98 @@
+# cli-continue.sh: aj-sweep --continue from the shell.  The branch diagram
+# of the default joint at a = 1 over f = 1..40: its layout (a comment and a
+# block a branch, the columns branch, stable, event at the end, stable as
+# the floquet column says), its events against plain sweeps that know
+# nothing of continuation (the fold is where a sweep from the linear orbit
+# jumps off the low branch), --over against single points, and the usage
+# errors.  The library's numbers (every event against shooting's
+# multipliers) are checked in t-cont.
+. "$top_srcdir/tests/lib.sh"
+
+rows () { grep -v '^#' "$1" | grep -v '^$'; }
+
+run aj-sweep --continue --fmin 1 --fmax 40 --accuracy 1e-6
+cp "$TMP/out" "$TMP/frc"
+[ $status = 0 ] && [ ! -s "$TMP/err" ]
+ok $? "a = 1, f 1..40: exit 0, nothing on stderr ($(head -c 200 "$TMP/err"))"
+grep -q '^# continue = freq:1:40$' "$TMP/frc" && grep -q '^# branch_switch = yes$' "$TMP/frc" \
+  && grep -q '^# max_step = 0.05' "$TMP/frc"
+ok $? "the header names the continuation's settings"
+grep '^# freq p2p_deg ' "$TMP/frc" | grep -q 'floquet branch stable event$'
+ok $? "the columns end with branch, stable, event"
+nb=$(grep -c '^# branch = ' "$TMP/frc")
+nblank=$(grep -c '^$' "$TMP/frc")
+[ "$nb" = 4 ] && [ "$nblank" = 3 ]
+ok $? "four branches, a blank line between them ($nb, $nblank)"
+# Each block (between blank lines) is one branch, numbered in order.
+awk 'BEGIN { b = 1 } /^$/ { b++; next } /^#/ { next }
+     $(NF - 2) != b { bad = 1 } END { exit bad }' "$TMP/frc"
+ok $? "each block's rows carry its branch number"
+# (an event's row has a multiplier on the unit circle: either way)
+awk '!/^#/ && NF && $NF == "-" { if (($(NF - 1) == 1) != ($20 < 1)) bad = 1 } END { exit bad }' "$TMP/frc"
+ok $? "stable is 1 exactly where the largest multiplier (floquet) is below 1"
+events=$(rows "$TMP/frc" | awk '$NF != "-" { printf "%s%s", sep, $NF; sep = " " }')
+[ "$events" = "LP BP PD PD" ]
+ok $? "events in branch order: LP BP PD PD ($events)"
+rows "$TMP/frc" | awk '$NF == "-" || $NF == "LP" || $NF == "BP" || $NF == "PD" || $NF == "NS" { n++ }
+  END { exit n != NR }'
+ok $? "every event field is -, LP, BP, PD or NS"
+f_lp=$(rows "$TMP/frc" | awk '$NF == "LP" { print $1 }')
+f_bp=$(rows "$TMP/frc" | awk '$NF == "BP" { print $1 }')
+diag "LP at f = $f_lp, BP at f = $f_bp"
+
+# The fold, by a sweep that starts every point on the linear orbit: it
+# finds the low branch just below the fold and must jump (to the high
+# branch, p2p above 100 deg) just above it.
+lo=$(awk -v f="$f_lp" 'BEGIN { print f - 1e-3 }') hi=$(awk -v f="$f_lp" 'BEGIN { print f + 1e-3 }')
+p_lo=$("$BIN/aj-sweep" --fmin "$lo" --fmax "$lo" --points 1 --method shooting | rows /dev/stdin | awk '{ print $2 }')
+p_hi=$("$BIN/aj-sweep" --fmin "$hi" --fmax "$hi" --points 1 --method shooting | rows /dev/stdin | awk '{ print $2 }')
+p_lp=$(rows "$TMP/frc" | awk '$NF == "LP" { print $2 }')
+awk -v a="$p_lo" -v b="$p_hi" -v c="$p_lp" 'BEGIN { exit !(a < c && c - a < 2 && b > 100) }'
+ok $? "LP: 0.001 below it shooting finds the low branch (p2p $p_lo, fold $p_lp), above it jumps ($p_hi)"
+
+# --branch-switch no: the two ends' branches alone.
+run aj-sweep --continue --fmin 1 --fmax 40 --accuracy 1e-6 --branch-switch no
+[ $status = 0 ] && [ "$(grep -c '^# branch = ' "$TMP/out")" = 2 ] \
+  && [ "$(rows "$TMP/out" | awk '$NF != "-" { printf "%s ", $NF }')" = "LP BP " ]
+ok $? "--branch-switch no: two branches, LP and BP"
+
+# --over amplitude at f = 10: the first column is the amplitude, and a
+# stable row equals a single point's steady state at that amplitude.
+run aj-sweep --continue --over amplitude:0.2:0.8 --fmin 10 --accuracy 1e-6 --header-row
+[ $status = 0 ] && grep -v '^#' "$TMP/out" | head -1 | grep -q '^amplitude p2p_deg '
+ok $? "--over amplitude: the first column is amplitude"
+set -- $(rows "$TMP/out" | awk 'NR > 1 && $(NF - 1) == 1 && $1 > 0.45 { print $1, $2; exit }')
+a=$1 p=$2
+p1=$("$BIN/aj-sweep" --amplitude "$a" --fmin 10 --fmax 10 --points 1 --method shooting --accuracy 1e-6 \
+     | rows /dev/stdin | awk '{ print $2 }')
+# both within --accuracy 1e-6 deg of the orbit: 2e-6 apart at most
+close "$p" "$p1" 2e-6
+ok $? "--over amplitude: at a = $a p2p $p as a single shooting point's $p1"
+
+# --csv: no comments, no blank lines, the event a field.
+run aj-sweep --continue --fmin 1 --fmax 40 --accuracy 1e-3 --csv
+[ $status = 0 ] && ! grep -q '^#' "$TMP/out" && ! grep -q '^$' "$TMP/out" \
+  && awk -F, '{ if (NF != 23) bad = 1 } END { exit bad }' "$TMP/out" && grep -q ',LP$' "$TMP/out"
+ok $? "--csv: 23 fields a row, no comments or blank lines, the events as words"
+run aj-sweep --continue --fmin 1 --fmax 40 --accuracy 1e-3 --tau 0.1
+grep '^# freq p2p_deg ' "$TMP/out" | grep -q 'floquet freq_hz branch stable event$' \
+  && rows "$TMP/out" | awk '{ d = $21 / ($1 * 10) - 1; if (d > 1e-11 || d < -1e-11) bad = 1 } END { exit bad }'
+ok $? "--tau: freq_hz before branch, f / tau"
+
+# Usage errors: exit 2, one line on stderr, nothing on stdout.
+usage () {
+  run aj-sweep "$@"
+  [ $status = 2 ] && [ ! -s "$TMP/out" ] && [ "$(wc -l < "$TMP/err")" = 1 ]
+  ok $? "refused: $* ($(head -c 150 "$TMP/err"))"
+}
+usage --over amplitude:0.2:0.8
+usage --branch-switch no
+usage --max-step 0.1
+usage --continue --over foo:1:2
+usage --continue --over amplitude:0.8:0.2
+usage --continue --over amplitude:0.8
+usage --continue --branch-switch maybe
+usage --continue --max-step 0
+usage --continue --fmin 2 --fmax 1
+usage --continue -o "$TMP/x" --resume
+done_testing
