@@ -1,0 +1,22 @@
+#!/bin/sh
+# frc.sh: the data and the plot of frc.gp, the branch diagram of the
+# default joint at activation amplitude a = 1 over f = 1..40: every branch
+# of periodic orbits (aj-sweep --continue; stable solid, unstable dashed,
+# folds, branch points and period doubling marked) and a slow sweep up and
+# down (aj-sweep --sweep up|down, points), whose jumps show the hysteresis
+# the branches explain.
+#   examples/frc.sh [DIR]      writes DIR/*.dat and DIR/frc.png (DIR: .)
+# Set AJ_BIN to the directory of the tools when they are not on PATH.
+set -eu
+dir=${1:-.}
+bin=${AJ_BIN:+$AJ_BIN/}
+here=$(dirname "$0")
+mkdir -p "$dir"
+range="--fmin 1 --fmax 40"
+"${bin}aj-sweep" $range --continue --accuracy 1e-4 --quiet -o "$dir/frc.dat"
+for way in up down; do
+  "${bin}aj-sweep" $range --points 200 --sweep $way --accuracy 1e-4 --quiet -o "$dir/sweep-$way.dat"
+done
+if command -v gnuplot > /dev/null; then
+  gnuplot -e "dir='$dir'; outfile='$dir/frc.png'" "$here/frc.gp"
+fi
