@@ -554,6 +554,10 @@ typedef struct
   double fastest;           /* the fastest linear rate max |pole| (1/time); 0: unknown */
   double spin_limit;        /* give up once |theta - theta_rest| exceeds it, rad
                                (pi; > 0, INFINITY: never) */
+  const aj_harmonic *hb_start;  /* harmonic balance starts from this orbit's
+                               harmonics 0..nharm (an aj_steady's h, relative to
+                               sin (n (w t + phase))) instead of the linear
+                               solution; NULL (default) */
 } aj_steady_options;
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */
@@ -613,7 +617,10 @@ typedef struct aj_point aj_point;
 enum
 {
   AJ_POINT_LINEAR = 1,          /* the linear prediction at the frequency */
-  AJ_POINT_STEADY = 2           /* the nonlinear steady state */
+  AJ_POINT_STEADY = 2,          /* the nonlinear steady state */
+  AJ_POINT_FOLLOW = 4           /* with AJ_POINT_STEADY: start from the orbit the
+                                   point's last AJ_POINT_FOLLOW evaluation found
+                                   (a slow sweep), see aj_point_eval */
 };
 
 typedef struct
@@ -634,7 +641,12 @@ void aj_point_free (aj_point *pt);
 /* Linearise P's model (its freq is only the default of aj_point_summary). */
 int aj_point_set_params (aj_point *pt, const aj_params *p);
 /* At drive frequency FREQ, what WHAT asks for (AJ_POINT_* or-ed), the
-   search starting from Y0, or from the linear orbit when Y0 is NULL.  An
+   search starting from Y0, or from the linear orbit when Y0 is NULL.  With
+   AJ_POINT_FOLLOW the start is instead the orbit of the last evaluation
+   that asked for AJ_POINT_FOLLOW, if it found a stable one and no model was
+   set since: its state at drive phase 0 (integrated on to a period boundary
+   of its frequency when its t0 is none), and for harmonic balance its
+   harmonics; else Y0 or the linear orbit as without it.  An
    unstable orbit is AJ_EUNSTABLE (out->steady.floquet_max says how).
    The search's own failures pass through. */
 int aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what,
@@ -665,6 +677,11 @@ typedef struct
                                count but at least hmin (1), at most hmax
                                (AJ_HB_MAX_HARMONICS, and the workspace's) */
   unsigned max_newton;      /* Newton steps per harmonic count (40) */
+  const double *start;      /* a series to start Newton from (layout of
+                               aj_hb_residual, 2 start_nharm + 1 values:
+                               e.g. a neighbouring frequency's orbit)
+                               instead of the linear solution; NULL (default) */
+  size_t start_nharm;       /* its harmonics (>= 1; used as H from hmin to hmax) */
 } aj_hb_options;
 
 typedef struct

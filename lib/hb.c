@@ -4,7 +4,7 @@
    workspace) with the model's own torque at the samples, and solved by
    Newton with GSL's LU on the analytic Jacobian (the Galerkin projection
    of the model's dT/dtheta, dT/domega at the samples), from the linear
-   solution; the harmonics grow until the top ones and the time-domain
+   solution or a given series; the harmonics grow until the top ones and the time-domain
    residual are below the accuracy asked for.  Stability from the Floquet
    multipliers: the variational equation integrated along the series by a
    fourth-order Magnus method. */
@@ -529,7 +529,7 @@ int
 aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *info)
 {
   if (!(o->accuracy > 0 && isfinite (o->accuracy)) || o->hmin < 1 || o->hmin > o->hmax
-      || o->max_newton < 1)
+      || o->max_newton < 1 || (o->start != NULL && o->start_nharm < 1))
     AJ_FAIL (GSL_EINVAL);
   int status = check_params (hb, p);
   if (status)
@@ -539,14 +539,28 @@ aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *
   hb->alias = NAN;
   size_t hmax = o->hmax < hb->hmax ? o->hmax : hb->hmax, h;
   double acc = o->accuracy;
-  if ((status = linear_start (hb, acc / 2, &h)))
-    return status;
-  /* Harmonics above the start's are dropped: the series grows from there,
-     from at least START_HARMONICS when the drive moves the joint (the
-     nonlinearity's first harmonics; fewer levels than growing from one). */
-  if (h < START_HARMONICS && series_norm (hb->x, hb->hmax) - fabs (hb->x[0]) > acc / 2)
-    h = START_HARMONICS;
-  h = h < o->hmin ? o->hmin : h > hmax ? hmax : h;
+  if (o->start != NULL)
+    {
+      /* A given series (a warm start): its harmonics, as many as the
+         options allow; the series grows from there as from the linear one. */
+      h = o->start_nharm < o->hmin ? o->hmin : o->start_nharm > hmax ? hmax : o->start_nharm;
+      size_t given = o->start_nharm < h ? o->start_nharm : h;
+      memset (hb->x, 0, (2 * hb->hmax + 1) * sizeof *hb->x);
+      for (size_t i = 0; i < 2 * given + 1; i++)
+        if (!isfinite (hb->x[i] = o->start[i]))
+          AJ_FAIL (GSL_EINVAL);
+    }
+  else
+    {
+      if ((status = linear_start (hb, acc / 2, &h)))
+        return status;
+      /* Harmonics above the start's are dropped: the series grows from there,
+         from at least START_HARMONICS when the drive moves the joint (the
+         nonlinearity's first harmonics; fewer levels than growing from one). */
+      if (h < START_HARMONICS && series_norm (hb->x, hb->hmax) - fabs (hb->x[0]) > acc / 2)
+        h = START_HARMONICS;
+      h = h < o->hmin ? o->hmin : h > hmax ? hmax : h;
+    }
   memset (hb->x + 2 * h + 1, 0, 2 * (hb->hmax - h) * sizeof *hb->x);
   /* Newton to a hundredth of the accuracy: the next error is far below. */
   double tol = 1e-2 * acc;
@@ -856,6 +870,23 @@ aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out)
   /* rtol is half the accuracy asked of p2p (--accuracy): theta within it
      everywhere puts p2p within the accuracy. */
   ho.accuracy = fmax (aj__sim_rtol (s), 1e-14);
+  double start[2 * AJ_MAX_HARMONICS + 1];
+  if (o->hb_start != NULL)
+    {
+      if (o->nharm < 1 || o->nharm > AJ_MAX_HARMONICS)
+        AJ_FAIL (GSL_EINVAL);
+      /* An orbit's harmonics relative to sin (n (w t + o->phase)) as the
+         series in tau = w t + p->phase: theta_k = amp sin (k tau + phi). */
+      double shift = p->phase - o->phase;
+      start[0] = o->hb_start[0].cos_coef;
+      for (size_t k = 1; k <= o->nharm; k++)
+        {
+          double phi = o->hb_start[k].phase - (double) k * shift, amp = o->hb_start[k].amp;
+          start[2 * k - 1] = amp * sin (phi), start[2 * k] = amp * cos (phi);
+        }
+      ho.start = start;
+      ho.start_nharm = o->nharm;
+    }
   int status = aj_hb_steady (hb, p, &ho, o, out, &info);
   aj__sim_count (s, info.evals);
   if (status)

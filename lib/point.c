@@ -1,6 +1,7 @@
 /* point.c: one operating point's pipeline, shared by aj-sweep, aj-map and
    aj-sim --steady: linearise once per model, then per frequency the linear
-   prediction and the steady state started on the linear orbit. */
+   prediction and the steady state started on the linear orbit (or, in a
+   slow sweep, on the orbit found at the frequency before). */
 #include <config.h>
 #include <math.h>
 #include <stdlib.h>
@@ -15,6 +16,9 @@ struct aj_point
   aj_response *resp;
   aj_sim *sim;
   aj_steady_ws *ws;
+  int followed;                 /* the last AJ_POINT_FOLLOW evaluation found an orbit: */
+  double orbit_y0[AJ_DIM];      /* its state at drive phase 0 */
+  aj_harmonic orbit_h[AJ_MAX_HARMONICS + 1];  /* its harmonics 0..steady.nharm */
 };
 
 aj_point *
@@ -57,6 +61,7 @@ int
 aj_point_set_params (aj_point *pt, const aj_params *p)
 {
   pt->ready = 0;
+  pt->followed = 0;
   int status = aj_response_setup (pt->resp, p);
   if (status)
     return status;
@@ -65,6 +70,31 @@ aj_point_set_params (aj_point *pt, const aj_params *p)
   pt->steady.reference = p->theta_rest;
   aj_steady_options_linear (&pt->steady, aj_response_linear (pt->resp));
   pt->ready = 1;
+  return AJ_OK;
+}
+
+/* Keep the orbit ST just found at FREQ as the next AJ_POINT_FOLLOW start:
+   its harmonics, and its state at drive phase 0, which is ST's y0 when its
+   t0 is a period boundary (shooting from the start, harmonic balance) and
+   otherwise (a transient let die first shifts the periods) the state the
+   orbit reaches at the next boundary, integrated on from y0. */
+static int
+remember_orbit (aj_point *pt, double freq, const aj_steady *st)
+{
+  double cycles = st->t0 * freq, boundary = ceil (cycles);
+  if (fabs (cycles - round (cycles)) <= 1e-9 * fmax (1, cycles))
+    pt->orbit_y0[0] = st->y0[0], pt->orbit_y0[1] = st->y0[1];
+  else
+    {
+      int status;
+      if ((status = aj_sim_reset (pt->sim, st->t0, st->y0))
+          || (status = aj_sim_run (pt->sim, boundary / freq, NULL, NULL)))
+        return status;
+      aj_sim_state (pt->sim, pt->orbit_y0);
+    }
+  for (size_t k = 0; k <= pt->steady.nharm; k++)
+    pt->orbit_h[k] = st->h[k];
+  pt->followed = 1;
   return AJ_OK;
 }
 
@@ -85,19 +115,45 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
   aj_steady_options so = pt->steady;
   double start[AJ_DIM];
   q.freq = so.freq = freq;
-  if (y0 != NULL)
+  int follow = (what & AJ_POINT_FOLLOW) != 0, seeded = follow && pt->followed;
+  if (seeded)
+    {
+      start[0] = pt->orbit_y0[0], start[1] = pt->orbit_y0[1];
+      so.hb_start = pt->orbit_h;
+    }
+  else if (y0 != NULL)
     start[0] = y0[0], start[1] = y0[1];
   else if ((status = aj_response_orbit_start (pt->resp, freq, start)))
     return status;
   if ((status = aj_sim_set_params (pt->sim, &q)) || (status = aj_sim_reset (pt->sim, 0, start)))
     return status;
+  pt->followed = 0;             /* until this search succeeds */
   status = aj_steady_state (pt->sim, pt->ws, &so, &out->steady);
   aj_sim_stats_get (pt->sim, &out->cost);
+  if (status == AJ_OK && out->steady.unstable && seeded && so.method != AJ_STEADY_INTEGRATE)
+    {
+      /* Newton went from the orbit followed to an unstable one beside it
+         (past a branch point: the symmetric orbit the asymmetric pair
+         leaves): a slow sweep shows the motion, integrated from there. */
+      aj_sim_stats first = out->cost;
+      unsigned long periods = out->steady.periods;
+      so.method = AJ_STEADY_INTEGRATE;
+      if ((status = aj_sim_reset (pt->sim, 0, start)))
+        return status;
+      status = aj_steady_state (pt->sim, pt->ws, &so, &out->steady);
+      aj_sim_stats_get (pt->sim, &out->cost);
+      out->cost.steps += first.steps;
+      out->cost.rhs_evals += first.rhs_evals;
+      out->cost.jac_evals += first.jac_evals;
+      out->steady.periods += periods;
+    }
   if (status)
     return status;
   /* Not the attractor: a motion no joint shows for long. */
   if (out->steady.unstable)
     AJ_FAIL (AJ_EUNSTABLE);
+  if (follow && (status = remember_orbit (pt, freq, &out->steady)))
+    return status;
   return AJ_OK;
 }
 
