@@ -120,7 +120,7 @@ fuzz-smoke: $(fuzz_targets)
 .PHONY: fuzz-smoke
 
 shell_tests = tests/cli-common.sh tests/cli-linear.sh tests/cli-bode.sh \
-	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-relax.sh tests/cli-map.sh \
+	tests/cli-sim.sh tests/cli-sweep.sh tests/cli-sweep-dir.sh tests/cli-relax.sh tests/cli-map.sh \
 	tests/cli-resume.sh tests/cli-output.sh tests/cli-kill.sh tests/cli-export.sh tests/cli-step.sh tests/cli-format.sh tests/cli-cluster.sh tests/cli-dimless.sh tests/fuzz-replay.sh \
 	tests/cli-threads.sh tests/cli-interrupt.sh \
 	tests/valgrind.sh tests/cli-extreme.sh tests/cli-options.sh \

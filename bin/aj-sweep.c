@@ -11,7 +11,12 @@
 
 #define DEG AJ_CLI_DEG
 
-enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS };
+enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS, OPT_SWEEP };
+
+/* --sweep: every frequency from the linear orbit, or each from the orbit
+   found at the one before, fmin to fmax or back. */
+enum { SWEEP_NONE, SWEEP_UP, SWEEP_DOWN };
+static const char *const sweep_names[] = { "none", "up", "down", NULL };
 
 static struct aj_cli cli;
 
@@ -22,8 +27,8 @@ usage (int status)
     aj_cli_usage_error (&cli, "bad usage");
   printf ("Usage: %s [OPTION]...\n"
           "For each frequency, find the full model's periodic steady state (from\n"
-          "the linear prediction's orbit), measure one period, and print it beside\n"
-          "the linear prediction for the same drive:\n"
+          "the linear prediction's orbit, or the last point's), measure one\n"
+          "period, and print it beside the linear prediction for the same drive:\n"
           "  freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd\n"
           "  lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg\n"
           "  lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet\n"
@@ -33,14 +38,20 @@ usage (int status)
           "those integrated to reach the steady state; spins is 1 for an orbit\n"
           "through full turns (past a --spin-limit of 360 or more); floquet is\n"
           "the largest Floquet multiplier modulus.\n"
-          "Each point starts on the linear prediction's orbit.  A failed point is\n"
-          "a row of nan, reported on stderr; an unstable orbit (floquet > 1) is\n"
-          "not the attractor: its measurement columns are nan too.  A point that\n"
-          "leaves the joint's range (--spin-limit) keeps periods: those it took.\n\n"
+          "Each point starts on the linear prediction's orbit (--sweep none), or\n"
+          "on the orbit found at the frequency swept before (up: fmin to fmax,\n"
+          "down: fmax to fmin, rows in that order; after a failed point, on the\n"
+          "linear orbit again).  A failed point is a row of nan, reported on\n"
+          "stderr; an unstable orbit (floquet > 1) is not the attractor: its\n"
+          "measurement columns are nan too.  A point that leaves the joint's\n"
+          "range (--spin-limit) keeps periods: those it took.\n\n"
           "Sweep:\n"
           "      --fmin F         lowest frequency (0.01)\n"
           "      --fmax F         highest frequency (100)\n"
-          "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
+          "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n"
+          "      --sweep none|up|down  start each point from the linear orbit, or\n"
+          "                       sweep slowly up or down, each point from the\n"
+          "                       last one's orbit (hysteresis) (none)\n\n",
           cli.prog);
   aj_cli_help_records (stdout);
   aj_cli_help (&cli, stdout);
@@ -77,6 +88,7 @@ resumed_phases (const char *text, double *phase, double *lin_phase)
 
 static double freq_min = 0.01, freq_max = 100;
 static long points = 41;
+static int sweep = SWEEP_NONE;
 
 static int
 option (int c, const char *arg)
@@ -86,6 +98,7 @@ option (int c, const char *arg)
     case OPT_FMIN: freq_min = aj_cli_positive (&cli, "--fmin", arg); return 1;
     case OPT_FMAX: freq_max = aj_cli_positive (&cli, "--fmax", arg); return 1;
     case OPT_POINTS: points = aj_cli_count (&cli, "--points", arg, 1, 1000000); return 1;
+    case OPT_SWEEP: sweep = aj_cli_choice (&cli, "--sweep", arg, sweep_names); return 1;
     default: return 0;
     }
 }
@@ -105,6 +118,7 @@ main (int argc, char **argv)
     { "fmin", required_argument, NULL, OPT_FMIN },
     { "fmax", required_argument, NULL, OPT_FMAX },
     { "points", required_argument, NULL, OPT_POINTS },
+    { "sweep", required_argument, NULL, OPT_SWEEP },
     { NULL, 0, NULL, 0 }
   };
   aj_cli_init (&cli, "aj-sweep");
@@ -137,6 +151,7 @@ main (int argc, char **argv)
   aj_cli_comment (&cli, "fmin", "%.17g", fmin);
   aj_cli_comment (&cli, "fmax", "%.17g", fmax);
   aj_cli_comment (&cli, "points", "%ld", points);
+  aj_cli_comment (&cli, "sweep", "%s", sweep_names[sweep]);
   aj_cli_comment (&cli, "theta_star_deg", "%.17g", theta_star * DEG);
   /* With --tau the frequency in hertz follows, as a last column. */
   aj_cli_columns (&cli, isnan (cli.tau) ? "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg "
@@ -150,18 +165,24 @@ main (int argc, char **argv)
   if (cli.records_done)
     resumed_phases (cli.resumed, &phase_prev, &lin_phase_prev);
   int failed = 0;
-  for (long i = (long) cli.records_done; i < points; i++)
+  /* A sweep's start is the orbit of the row before: a resumed sweep finds
+     the rows already written again (unprinted) to reach it. */
+  unsigned what = AJ_POINT_LINEAR | AJ_POINT_STEADY | (sweep != SWEEP_NONE ? AJ_POINT_FOLLOW : 0);
+  for (long i = sweep != SWEEP_NONE ? 0 : (long) cli.records_done; i < points; i++)
     {
-      double f = points == 1 ? fmin : fmin * pow (fmax / fmin, (double) i / (double) (points - 1));
+      long j = sweep == SWEEP_DOWN ? points - 1 - i : i;   /* the grid's index */
+      double f = points == 1 ? fmin : fmin * pow (fmax / fmin, (double) j / (double) (points - 1));
       double row[NCOLS];
       aj_point_result res;
       const aj_response_point *lp = &res.lin;
       const aj_steady *st = &res.steady;
       const aj_harmonic *lin_h = res.lin_h;
       aj_cli_progress (&cli, (size_t) i, (size_t) points);
-      status = aj_point_eval (pt, f, NULL, AJ_POINT_LINEAR | AJ_POINT_STEADY, &res);
+      status = aj_point_eval (pt, f, NULL, what, &res);
       if (status == AJ_EINTERRUPTED)  /* no result: the row is not written */
         aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
+      if (i < (long) cli.records_done)
+        continue;               /* written before --resume: only its orbit is wanted */
       if (status)
         {
           aj_cli_warn (&cli, "f = %g: %s", f, aj_strerror (status));

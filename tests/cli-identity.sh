@@ -57,6 +57,7 @@ ALT='
 --fmin 0.7
 --fmax 1.3
 --points 3
+--sweep up
 --input fl
 --export ss
 --periods 2

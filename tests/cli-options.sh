@@ -67,6 +67,7 @@ TABLE='
 --fmin 0
 --fmax -1
 --points 1.5
+--sweep sideways
 --input both
 --export matlab
 --periods 0
