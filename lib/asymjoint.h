@@ -721,7 +721,8 @@ int aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals);
 /* Solve, then measure as aj_steady_state does: extrema by Newton on the
    series, harmonics 0..so->nharm relative to sin (n (w t + so->phase)),
    THD, mean and bias from so->reference, the Floquet multipliers; t0 = 0,
-   periods 0, newton the Newton steps.  The drive is P's. */
+   periods 0, newton the Newton steps.  The drive is P's.  With
+   SO->hb_start, Newton starts from those harmonics (in place of O->start). */
 int aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
                   const aj_steady_options *so, aj_steady *out, aj_hb_info *info);
 /* The discrete residual R (2 NHARM + 1 rows: the harmonics of

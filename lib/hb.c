@@ -809,7 +809,23 @@ aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
   aj_hb_info local;
   if (info == NULL)
     info = &local;
-  int status = aj_hb_solve (hb, p, o, info);
+  aj_hb_options ho = *o;
+  double start[2 * AJ_MAX_HARMONICS + 1];
+  if (so->hb_start != NULL)
+    {
+      /* An orbit's harmonics relative to sin (n (w t + so->phase)) as the
+         series in tau = w t + p->phase: theta_k = amp sin (k tau + phi). */
+      double shift = p->phase - so->phase;
+      start[0] = so->hb_start[0].cos_coef;
+      for (size_t k = 1; k <= so->nharm; k++)
+        {
+          double phi = so->hb_start[k].phase - (double) k * shift, amp = so->hb_start[k].amp;
+          start[2 * k - 1] = amp * sin (phi), start[2 * k] = amp * cos (phi);
+        }
+      ho.start = start;
+      ho.start_nharm = so->nharm;
+    }
+  int status = aj_hb_solve (hb, p, &ho, info);
   if (status)
     return status;
   double mono[4];
@@ -870,23 +886,6 @@ aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out)
   /* rtol is half the accuracy asked of p2p (--accuracy): theta within it
      everywhere puts p2p within the accuracy. */
   ho.accuracy = fmax (aj__sim_rtol (s), 1e-14);
-  double start[2 * AJ_MAX_HARMONICS + 1];
-  if (o->hb_start != NULL)
-    {
-      if (o->nharm < 1 || o->nharm > AJ_MAX_HARMONICS)
-        AJ_FAIL (GSL_EINVAL);
-      /* An orbit's harmonics relative to sin (n (w t + o->phase)) as the
-         series in tau = w t + p->phase: theta_k = amp sin (k tau + phi). */
-      double shift = p->phase - o->phase;
-      start[0] = o->hb_start[0].cos_coef;
-      for (size_t k = 1; k <= o->nharm; k++)
-        {
-          double phi = o->hb_start[k].phase - (double) k * shift, amp = o->hb_start[k].amp;
-          start[2 * k - 1] = amp * sin (phi), start[2 * k] = amp * cos (phi);
-        }
-      ho.start = start;
-      ho.start_nharm = o->nharm;
-    }
   int status = aj_hb_steady (hb, p, &ho, o, out, &info);
   aj__sim_count (s, info.evals);
   if (status)

@@ -6,7 +6,8 @@
    prediction; the undriven joint, exact with one harmonic; Newton's steps
    from the linear start and its quadratic convergence; more accuracy,
    more harmonics, and the error within the accuracy; an unstable orbit
-   flagged as shooting flags it; the error codes. */
+   flagged as shooting flags it; the error codes; warm starts, on the
+   orbit given where two coexist. */
 #include <config.h>
 #include <math.h>
 #include <stdlib.h>
@@ -97,7 +98,7 @@ int
 main (void)
 {
   gsl_set_error_handler_off ();
-  plan (36);
+  plan (40);
   hb = aj_hb_alloc (AJ_HB_MAX_HARMONICS);
   ok (hb != NULL, "workspace for %d harmonics", AJ_HB_MAX_HARMONICS);
   aj_params p;
@@ -388,6 +389,101 @@ main (void)
     ok (aj_steady_state (s, w, &o, &st) == GSL_EINVAL, "method hb on a foreign system is GSL_EINVAL");
     aj_steady_ws_free (w);
     aj_sim_free (s);
+  }
+  /* Warm starts.  From its own orbit's series Newton takes one step, at
+     the orbit's harmonic count, and stays on it (the step is below a
+     hundredth of the accuracy).  On the band where two stable orbits
+     coexist (the default joint at a = 1, f = 15, drive phase 0.4 rad), the
+     linear start finds the small orbit and the large one's harmonics
+     (shooting's, followed down from f = 20 on the large branch, rtol
+     1e-10, 8 harmonics) start Newton on the large one: shooting's p2p and
+     multipliers to the accuracies of both (1e-9 rad asked of HB, 1e-10
+     rtol of shooting: p2p within 2e-9 rad; multipliers within 1e-6, the
+     issue's HB-shooting target). */
+  {
+    aj_params q;
+    aj_params_default (&q);
+    q.amplitude = 1, q.freq = 15, q.phase = 0.4;
+    aj_hb_options o;
+    aj_hb_options_default (&o);
+    o.accuracy = 1e-9;
+    aj_hb_info i1, i2;
+    int s1 = aj_hb_solve (hb, &q, &o, &i1);
+    size_t h = i1.nharm;
+    double x[2 * AJ_HB_MAX_HARMONICS + 1], y[2 * AJ_HB_MAX_HARMONICS + 1];
+    aj_harmonic hh[AJ_HB_MAX_HARMONICS + 1];
+    aj_hb_harmonics (hb, h, hh);
+    x[0] = hh[0].cos_coef;
+    for (size_t k = 1; k <= h; k++)
+      x[2 * k - 1] = hh[k].cos_coef, x[2 * k] = hh[k].sin_coef;
+    o.start = x, o.start_nharm = h;
+    int s2 = aj_hb_solve (hb, &q, &o, &i2);
+    aj_hb_harmonics (hb, h, hh);
+    double moved = 0;
+    for (size_t k = 0; k <= h; k++)
+      moved = fmax (moved, fmax (fabs (hh[k].cos_coef - x[k ? 2 * k - 1 : 0]),
+                                 k ? fabs (hh[k].sin_coef - x[2 * k]) : 0));
+    ok (s1 == 0 && s2 == 0 && i2.newton == 1 && i2.levels == 1 && i2.nharm == h
+        && moved <= 1e-2 * o.accuracy,
+        "started from its own orbit (H %zu): %u Newton step, the series moved by %.1e rad", h,
+        i2.newton, moved);
+    o.start_nharm = 0;
+    int s3 = aj_hb_solve (hb, &q, &o, NULL);
+    o.start_nharm = h;
+    y[0] = NAN;
+    o.start = y;
+    ok (s3 == GSL_EINVAL && aj_hb_solve (hb, &q, &o, NULL) == GSL_EINVAL,
+        "a start of 0 harmonics, or not finite, is GSL_EINVAL");
+
+    aj_sim_options sim;
+    aj_sim_options_default (&sim);
+    sim.rtol = 1e-10, sim.atol = 1e-13;
+    aj_steady_options so;
+    aj_steady_options_default (&so, &q);
+    so.method = AJ_STEADY_SHOOTING, so.tol = 1e-11;
+    aj_point *pt = aj_point_alloc (&q, &sim, &so);
+    aj_point_result r;
+    static const double down[] = { 20, 18, 16.5, 15 };
+    int sd = pt == NULL ? GSL_ENOMEM : aj_point_set_params (pt, &q);
+    for (size_t i = 0; i < 4 && !sd; i++)
+      sd = aj_point_eval (pt, down[i], NULL, AJ_POINT_STEADY | AJ_POINT_FOLLOW, &r);
+    aj_steady cold, warm;
+    aj_hb_options_default (&o);
+    o.accuracy = 1e-9;
+    so.freq = q.freq;
+    int sc = aj_hb_steady (hb, &q, &o, &so, &cold, NULL);
+    so.hb_start = r.steady.h;
+    int sw = aj_hb_steady (hb, &q, &o, &so, &warm, &i2);
+    ok (sd == 0 && sc == 0 && sw == 0 && cold.p2p * DEG < 100 && r.steady.p2p * DEG > 100
+        && fabs (warm.p2p - r.steady.p2p) <= 2e-9
+        && multiplier_gap (warm.floquet, r.steady.floquet) <= 1e-6 && warm.floquet_max < 1,
+        "f 15: from the linear start p2p %.6g deg, from the large orbit's harmonics %.10g deg "
+        "(%u Newton steps; shooting %.10g deg), |mu| %.6g", cold.p2p * DEG, warm.p2p * DEG,
+        i2.newton, r.steady.p2p * DEG, warm.floquet_max);
+    unsigned steps = i2.newton;
+    /* The drive at phase 0 moves the same orbit in time by 0.4/w: its
+       harmonics relative to sin (n w t) are those above, and relative to
+       sin (n (w t + 0.4)) (a reference other than the drive's phase) they
+       lag by 0.4 n, since amp sin (n w t + ph) = amp sin (n (w t + 0.4) +
+       ph - 0.4 n).  Given so, Newton starts on the large orbit again: the
+       same start moved in time, so the same Newton problem (the residual
+       commutes with the shift) and its steps, one more allowed for
+       rounding (a start lagging by 0.4 n the wrong way takes 10). */
+    aj_params q0 = q;
+    q0.phase = 0;
+    aj_harmonic lag[AJ_MAX_HARMONICS + 1];
+    for (size_t k = 0; k <= so.nharm; k++)
+      {
+        lag[k] = r.steady.h[k];
+        if (k > 0)
+          lag[k].phase -= 0.4 * (double) k;
+      }
+    so.hb_start = lag, so.phase = 0.4;
+    sw = aj_hb_steady (hb, &q0, &o, &so, &warm, &i2);
+    ok (sd == 0 && sw == 0 && fabs (warm.p2p - r.steady.p2p) <= 2e-9 && i2.newton <= steps + 1,
+        "drive phase 0, harmonics relative to phase 0.4: the large orbit again (p2p %.10g deg, %u Newton steps)",
+        warm.p2p * DEG, i2.newton);
+    aj_point_free (pt);
   }
   aj_hb_free (hb);
   return exit_status ();

@@ -2,7 +2,9 @@
    linear response set up, its prediction and orbit start, the simulation
    set and reset there, the steady state with the linearisation's rates;
    every number the same to the bit.  An unstable orbit is AJ_EUNSTABLE
-   with its multipliers; a start given is used; calls out of order fail. */
+   with its multipliers; a start given is used; calls out of order fail.
+   AJ_POINT_FOLLOW starts on the orbit the last one found, forgets it after
+   a failure or a new model, and past a branch point follows the motion. */
 #include <config.h>
 #include <math.h>
 #include <string.h>
@@ -51,7 +53,7 @@ same_steady (const aj_steady *a, const aj_steady *b, size_t nharm)
 int
 main (void)
 {
-  plan (15);
+  plan (22);
   gsl_set_error_handler_off ();
   aj_sim_options so;
   aj_sim_options_default (&so);
@@ -137,6 +139,89 @@ main (void)
   ok (su == AJ_EUNSTABLE && r.steady.floquet_max > 1,
       "an unstable orbit is AJ_EUNSTABLE (|mu| %g)", r.steady.floquet_max);
   aj_point_free (pu);
+
+  /* AJ_POINT_FOLLOW (a slow sweep) on the default joint at a = 1. */
+  q = p;
+  q.amplitude = 1;
+  aj_point_result rf, rl;
+  unsigned follow = AJ_POINT_STEADY | AJ_POINT_FOLLOW;
+  /* With nothing to follow, the linear start, to the bit. */
+  aj_point *pf = aj_point_alloc (&q, &so, &o), *pl = aj_point_alloc (&q, &so, &o);
+  int sf = aj_point_set_params (pf, &q) || aj_point_set_params (pl, &q)
+           || aj_point_eval (pf, 5, NULL, follow, &rf) || aj_point_eval (pl, 5, NULL, AJ_POINT_STEADY, &rl);
+  ok (!sf && same_steady (&rf.steady, &rl.steady, o.nharm),
+      "follow, nothing followed yet: the linear start's search to the bit");
+  /* The same frequency again starts on the orbit just found (its state at
+     drive phase 0): integration settles in the first periods it may (two
+     at f = 5, where the first shows no contraction yet; the linear start
+     took more), on the same orbit to the period map's tolerance.  At
+     f = 0.3 the first search let a transient die before its periods, so
+     its t0 is no period boundary and the state there is integrated on;
+     there any start settles in one period (the transient is let die
+     again), so only the orbit is checked. */
+  static const double fs[] = { 5, 0.3 };
+  for (size_t i = 0; i < 2; i++)
+    {
+      aj_steady_options oi = o;
+      oi.method = AJ_STEADY_INTEGRATE;
+      aj_point *pi = aj_point_alloc (&q, &so, &oi);
+      aj_point_result r1, r2;
+      int si = aj_point_set_params (pi, &q) || aj_point_eval (pi, fs[i], NULL, follow, &r1)
+               || aj_point_eval (pi, fs[i], NULL, follow, &r2);
+      double tol = 1e-9 * r1.steady.p2p + 1e-8;   /* steady_tol, and rtol of the state */
+      ok (!si && r2.steady.periods <= 2 && r2.steady.periods < r1.steady.periods + (i == 1)
+          && fabs (r2.steady.p2p - r1.steady.p2p) <= tol && fabs (r2.steady.mean - r1.steady.mean) <= tol,
+          "follow at f %g again: on the orbit (%lu periods, the linear start %lu; p2p off by %.1e rad)",
+          fs[i], r2.steady.periods, r1.steady.periods, fabs (r2.steady.p2p - r1.steady.p2p));
+      aj_point_free (pi);
+    }
+  /* Harmonic balance from the orbit's 8 measured harmonics: fewer Newton
+     steps than from the linear start, at most 3 (one at 8 harmonics, where
+     the start is the orbit but for its tail, and one for each count the
+     series grows through to reach the accuracy), the same orbit to the
+     accuracy (rtol 1e-8: theta within it everywhere, p2p within 2e-8). */
+  {
+    aj_steady_options oh = o;
+    oh.method = AJ_STEADY_HB;
+    aj_point *ph = aj_point_alloc (&q, &so, &oh);
+    aj_point_result r1, r2;
+    int sh = aj_point_set_params (ph, &q) || aj_point_eval (ph, 10, NULL, follow, &r1)
+             || aj_point_eval (ph, 10, NULL, follow, &r2);
+    ok (!sh && r2.steady.newton <= 3 && r1.steady.newton > r2.steady.newton
+        && fabs (r2.steady.p2p - r1.steady.p2p) <= 2e-8,
+        "hb, follow at f 10 again: %u Newton steps (linear start %u), p2p off by %.1e rad",
+        r2.steady.newton, r1.steady.newton, fabs (r2.steady.p2p - r1.steady.p2p));
+    aj_point_free (ph);
+  }
+  /* A failed point (f 16.47 leaves the range from the small orbit below the
+     fold, aj-sweep's grid) is forgotten: the next starts on the linear
+     orbit, to the bit; so does one after a new model is set. */
+  sf = aj_point_eval (pf, 15, NULL, follow, &rf) || aj_point_eval (pf, 16.4723068488, NULL, follow, &rf) != AJ_ELEAVES
+       || aj_point_eval (pf, 18.0847664505, NULL, follow, &rf) || aj_point_eval (pl, 18.0847664505, NULL, AJ_POINT_STEADY, &rl);
+  ok (!sf && same_steady (&rf.steady, &rl.steady, o.nharm), "after a failed point, the linear start again");
+  sf = aj_point_eval (pf, 20, NULL, follow, &rf) || aj_point_set_params (pf, &q)
+       || aj_point_eval (pf, 15, NULL, follow, &rf) || aj_point_eval (pl, 15, NULL, AJ_POINT_STEADY, &rl);
+  ok (!sf && same_steady (&rf.steady, &rl.steady, o.nharm), "after aj_point_set_params, the linear start again");
+  /* Down from f 20 by shooting: the large symmetric orbit to 14.2, then
+     past its branch point (near 14.02, aj-sweep --sweep down at 400
+     points) shooting from it finds it again, unstable; integration from
+     the same start follows the motion onto one of the asymmetric pair
+     (the symmetric drive of a symmetric joint has bias 0 on a symmetric
+     orbit: this one's is degrees), stable, still the large orbit. */
+  aj_steady_options osh = o;
+  osh.method = AJ_STEADY_SHOOTING;
+  aj_point *pd = aj_point_alloc (&q, &so, &osh);
+  static const double down[] = { 20, 18, 16.5, 15, 14.2, 13.9 };
+  int sd = aj_point_set_params (pd, &q);
+  for (size_t i = 0; i < sizeof down / sizeof *down && !sd; i++)
+    sd = aj_point_eval (pd, down[i], NULL, follow, &rf);
+  double deg = 180 / M_PI;
+  ok (!sd && fabs (rf.steady.bias) * deg > 1 && rf.steady.p2p * deg > 100 && rf.steady.floquet_max < 1,
+      "down past the branch point: an asymmetric orbit, bias %.3g deg, p2p %.5g deg, |mu| %.3g",
+      rf.steady.bias * deg, rf.steady.p2p * deg, rf.steady.floquet_max);
+  aj_point_free (pd);
+  aj_point_free (pf);
+  aj_point_free (pl);
   aj_point_free (pt);
   aj_point_free (NULL);
   ok (1, "aj_point_free (NULL) is a no-op");
