@@ -106,6 +106,11 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
     AJ_FAIL (GSL_EINVAL);
   int status;
   size_t nharm = pt->steady.nharm;
+  /* A following search starts from the last one's orbit, and is the next
+     one's only if it succeeds. */
+  int follow = (what & AJ_POINT_FOLLOW) && (what & AJ_POINT_STEADY), seeded = follow && pt->followed;
+  if (follow)
+    pt->followed = 0;
   if ((what & AJ_POINT_LINEAR)
       && (status = aj_response_eval (pt->resp, freq, nharm, out->lin_h, &out->lin)))
     return status;
@@ -115,7 +120,6 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
   aj_steady_options so = pt->steady;
   double start[AJ_DIM];
   q.freq = so.freq = freq;
-  int follow = (what & AJ_POINT_FOLLOW) != 0, seeded = follow && pt->followed;
   if (seeded)
     {
       start[0] = pt->orbit_y0[0], start[1] = pt->orbit_y0[1];
@@ -127,7 +131,6 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
     return status;
   if ((status = aj_sim_set_params (pt->sim, &q)) || (status = aj_sim_reset (pt->sim, 0, start)))
     return status;
-  pt->followed = 0;             /* until this search succeeds */
   status = aj_steady_state (pt->sim, pt->ws, &so, &out->steady);
   aj_sim_stats_get (pt->sim, &out->cost);
   if (status == AJ_OK && out->steady.unstable && seeded && so.method != AJ_STEADY_INTEGRATE)

@@ -53,7 +53,7 @@ same_steady (const aj_steady *a, const aj_steady *b, size_t nharm)
 int
 main (void)
 {
-  plan (22);
+  plan (23);
   gsl_set_error_handler_off ();
   aj_sim_options so;
   aj_sim_options_default (&so);
@@ -202,6 +202,14 @@ main (void)
   sf = aj_point_eval (pf, 20, NULL, follow, &rf) || aj_point_set_params (pf, &q)
        || aj_point_eval (pf, 15, NULL, follow, &rf) || aj_point_eval (pl, 15, NULL, AJ_POINT_STEADY, &rl);
   ok (!sf && same_steady (&rf.steady, &rl.steady, o.nharm), "after aj_point_set_params, the linear start again");
+  /* An evaluation that does not follow leaves the orbit followed alone:
+     from the large orbit at f 16.5 (above the fold only it is there), f 15
+     is the small orbit from the linear start and the large one after it. */
+  sf = aj_point_eval (pf, 20, NULL, follow, &rf) || aj_point_eval (pf, 16.5, NULL, follow, &rf)
+       || aj_point_eval (pf, 15, NULL, AJ_POINT_STEADY, &rl) || aj_point_eval (pf, 15, NULL, follow, &rf);
+  ok (!sf && rl.steady.p2p * 180 / M_PI < 100 && rf.steady.p2p * 180 / M_PI > 100,
+      "an evaluation between that does not follow: f 15 small (%.5g deg) from the linear start, "
+      "large (%.5g deg) following", rl.steady.p2p * 180 / M_PI, rf.steady.p2p * 180 / M_PI);
   /* Down from f 20 by shooting: the large symmetric orbit to 14.2, then
      past its branch point (near 14.02, aj-sweep --sweep down at 400
      points) shooting from it finds it again, unstable; integration from
