@@ -61,6 +61,7 @@ ALT='
 --over freq:0.5:0.9 --continue
 --branch-switch no --continue
 --max-step 0.1 --continue
+--sweep up
 --input fl
 --export ss
 --periods 2

@@ -67,6 +67,11 @@ TABLE='
 --fmin 0
 --fmax -1
 --points 1.5
+--sweep sideways
+--continue --sweep up
+--over foo:1:2
+--branch-switch maybe
+--max-step 0
 --input both
 --export matlab
 --periods 0
