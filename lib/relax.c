@@ -129,67 +129,38 @@ excess (const relax_events *ev, const double y[AJ_DIM])
   return fabs (y[0] - ev->center) - ev->band;
 }
 
-/* The crossing of |x| = band in [ta, tb]: bisection on the interpolant,
-   then Newton steps on exact states (g' = sign(x) omega). */
+/* The release's event function: |x| - band, g' = sign(x) omega. */
 static int
-crossing (aj_sim *s, const aj_sim_segment *seg, double ta, double tb,
-          const relax_events *ev, double *t)
+band_event (aj_sim *s, double t, const double y[AJ_DIM], void *data, double *g, double *dg)
 {
-  double y[AJ_DIM];
-  aj_sim_segment_eval (seg, ta, y);
-  double ga = excess (ev, y);
-  for (int i = 0; i < 60 && tb - ta > 4 * DBL_EPSILON * fabs (tb); i++)
-    {
-      double tm = 0.5 * (ta + tb);
-      aj_sim_segment_eval (seg, tm, y);
-      double gm = excess (ev, y);
-      if ((gm > 0) == (ga > 0))
-        ta = tm, ga = gm;
-      else
-        tb = tm;
-    }
-  *t = 0.5 * (ta + tb);
-  for (int i = 0; i < 3; i++)
-    {
-      int status = aj_sim_segment_exact (s, seg, *t, y);
-      if (status)
-        return status;
-      double x = y[0] - ev->center, slope = (x > 0 ? 1 : -1) * y[1];
-      if (slope == 0)
-        break;
-      double next = *t - excess (ev, y) / slope;
-      if (!(next >= seg->t0 && next <= seg->t1))
-        break;
-      *t = next;
-    }
+  (void) s, (void) t;
+  const relax_events *ev = data;
+  *g = excess (ev, y);
+  if (dg)
+    *dg = (y[0] - ev->center > 0 ? 1 : -1) * y[1];
   return AJ_OK;
+}
+
+/* |x| fell through the band at t. */
+static int
+fell (double t, const double y[AJ_DIM], int dir, void *data)
+{
+  (void) y, (void) dir;
+  relax_events *ev = data;
+  ev->last_down = t;
+  return ev->criterion == AJ_RELAX_FIRST ? STOP : 0;
 }
 
 static int
 relax_step (aj_sim *s, const aj_sim_segment *seg, void *data)
 {
   relax_events *ev = data;
-  enum { PROBES = 5 };
-  double tp[PROBES], gp[PROBES];
-  for (int i = 0; i < PROBES; i++)
-    {
-      double y[AJ_DIM];
-      tp[i] = seg->t0 + (seg->t1 - seg->t0) * i / (PROBES - 1);
-      aj_sim_segment_eval (seg, tp[i], y);
-      gp[i] = excess (ev, i == 0 ? seg->y0 : i == PROBES - 1 ? seg->y1 : y);
-    }
-  for (int i = 0; i + 1 < PROBES; i++)
-    if (gp[i] > 0 && gp[i + 1] <= 0)
-      {
-        int status = crossing (s, seg, tp[i], tp[i + 1], ev, &ev->last_down);
-        if (status)
-          return status;
-        if (ev->criterion == AJ_RELAX_FIRST)
-          return STOP;
-      }
+  int status = aj__sim_locate (s, seg, band_event, -1, fell, ev);
+  if (status)
+    return status;
   /* settle: done once the linear energy bound keeps |x| well inside. */
   double x = seg->y1[0] - ev->center, w = seg->y1[1];
-  if (!isnan (ev->last_down) && gp[PROBES - 1] < 0
+  if (!isnan (ev->last_down) && excess (ev, seg->y1) < 0
       && sqrt (x * x + ev->J * w * w / ev->k) < 0.5 * ev->band)
     return STOP;
   return 0;

@@ -18,6 +18,23 @@ double aj__sim_rtol (const aj_sim *s);
    tolerance, so the model's derivatives at the step ends (lambda times
    that offset) are not fit to interpolate with. */
 int aj__sim_value (aj_sim *s, const aj_sim_segment *seg, double t, double y[AJ_DIM]);
+/* An event function of the state Y (theta first) at T: its value into *G
+   and, unless DG is NULL, its time derivative along the motion into *DG. */
+typedef int (*aj__sim_event_fn) (aj_sim *s, double t, const double y[AJ_DIM], void *data,
+                                 double *g, double *dg);
+/* A zero of an event function at T, the state there Y; DIR -1 where g
+   falls through zero, +1 where it rises.  Nonzero ends the search. */
+typedef int (*aj__sim_zero_fn) (double t, const double y[AJ_DIM], int dir, void *data);
+/* The zeros of G inside the step SEG (an observer's) falling through zero
+   (DIR < 0: g > 0 then g <= 0), rising (DIR > 0) or both (0): the sign of
+   G at five points across the step (aj__sim_value, the ends exact), each
+   change located to a few ulps by regula falsi (the same bracket as the
+   model's state events inside the stepper) on aj__sim_value, then by
+   Newton on exact states (aj_sim_segment_exact).  ZERO is called for each
+   in time order, with DATA as G is; its nonzero return ends the search
+   and is returned. */
+int aj__sim_locate (aj_sim *s, const aj_sim_segment *seg, aj__sim_event_fn g, int dir,
+                    aj__sim_zero_fn zero, void *data);
 /* aj_sim_run without an observer but with the steps one would take: the
    dense-output step cap kept, so that the states reached are those an
    observed run reaches. */

@@ -1,8 +1,10 @@
 /* simulate.c: the aj_sim workspace around a GSL odeiv2 driver: free steps
    (never shrunk to an output grid), dense output by quintic Hermite
    interpolation (cubic from the states for implicit steppers), exact
-   evaluation inside a step, caps on steps and time, and the automatic
-   choice between an explicit and an implicit stepper. */
+   evaluation inside a step, event location (the model's state events
+   inside the stepper, an observer's events inside a step), caps on steps
+   and time, and the automatic choice between an explicit and an implicit
+   stepper. */
 #include <config.h>
 #include <float.h>
 #include <math.h>
@@ -235,64 +237,121 @@ single_step (gsl_odeiv2_step *aux, const gsl_odeiv2_system *sys, double t0,
   return status;
 }
 
-/* The event between (t0, z0), on branch BR0, and (*tb, zb), on another:
-   regula falsi with the Illinois weights on the event function whose bit
-   changed first in the list, bisection where it gives no point inside,
-   on states each one step from t0 (so that all of them lie on one
-   integration of the smooth branch BR0), until the bracket is a few ulps
-   wide.  On return (*ta, za) is on BR0, (*tb, zb) is past the event, on
-   branch *BRB. */
+/* ------------------------------------------------------- event location */
+
+/* An evaluation inside a bracket at T: in *PAST whether T lies past the
+   event (the side of the bracket's end) rather than before it, and into
+   *GA, *GB the event function at the bracket's ends once T has replaced
+   one of them (what the regula falsi interpolates). */
+typedef int (*bracket_fn) (double t, void *data, int *past, double *ga, double *gb);
+
+/* Shrink the bracket [*A, *B] about an event, GA and GB the event function
+   at its ends: regula falsi with the Illinois weights, bisection where it
+   gives no point inside, until the bracket is TOL wide (200 evaluations at
+   the most).  A point F cannot evaluate is bisected instead, and at the
+   third failure the bracket found so far is kept. */
+static void
+bracket (double *a, double *b, double ga, double gb, double tol, bracket_fn f, void *data)
+{
+  double wa = 1, wb = 1;
+  int last = 0, failures = 0;   /* which end moved last: -1 a, +1 b */
+  for (int it = 0; it < 200 && *b - *a > tol; it++)
+    {
+      double fa = wa * ga, fb = wb * gb, tm = NAN;
+      int past;
+      if (fa != fb)
+        tm = *a + (*b - *a) * fa / (fa - fb);
+      if (!(tm > *a && tm < *b))
+        tm = 0.5 * (*a + *b);
+      if (f (tm, data, &past, &ga, &gb) != GSL_SUCCESS)
+        {
+          if (++failures == 3)
+            break;
+          tm = 0.5 * (*a + *b);
+          if (f (tm, data, &past, &ga, &gb) != GSL_SUCCESS)
+            continue;
+        }
+      if (!past)
+        {
+          *a = tm;
+          wa = 1, wb = last < 0 ? wb / 2 : 1, last = -1;
+        }
+      else
+        {
+          *b = tm;
+          wb = 1, wa = last > 0 ? wa / 2 : 1, last = 1;
+        }
+    }
+}
+
+/* A state event inside a step from (t0, z0) of SYS, the states each one
+   step of AUX from t0 (so that all of them lie on one integration of the
+   smooth branch BR0).  The event function interpolated is that of the
+   first event in the list whose bit differs between BR0 and the branch BB
+   at the bracket's end. */
+typedef struct
+{
+  aj_sim *s;
+  gsl_odeiv2_step *aux;
+  const gsl_odeiv2_system *sys;
+  double t0, dz0[6];
+  const double *z0;
+  unsigned br0, bb;
+  double *za, *zb;              /* the states at the bracket's ends */
+  double ga[AJ__NEVENTS], gb[AJ__NEVENTS];   /* and their event functions */
+} state_event;
+
+/* The interpolated event function at the bracket's ends. */
+static void
+state_event_values (const state_event *ev, double *ga, double *gb)
+{
+  unsigned diff = ev->br0 ^ ev->bb;
+  int k = 0;
+  while (k < AJ__NEVENTS - 1 && !(diff >> k & 1))
+    k++;
+  *ga = ev->ga[k], *gb = ev->gb[k];
+}
+
+static int
+state_event_at (double t, void *data, int *past, double *ga, double *gb)
+{
+  state_event *ev = data;
+  double zm[6], gm[AJ__NEVENTS];
+  int status = single_step (ev->aux, ev->sys, ev->t0, ev->z0, ev->dz0, t, zm);
+  if (status != GSL_SUCCESS)
+    return status;
+  unsigned bm = branch_at (ev->s, t, zm, gm);
+  *past = bm != ev->br0;
+  if (*past)
+    ev->bb = bm;
+  memcpy (*past ? ev->zb : ev->za, zm, ev->sys->dimension * sizeof *zm);
+  memcpy (*past ? ev->gb : ev->ga, gm, sizeof gm);
+  state_event_values (ev, ga, gb);
+  return GSL_SUCCESS;
+}
+
+/* The event between (t0, z0), on branch BR0, and (*tb, zb), on another,
+   located by bracket () on states each one step from t0, until the
+   bracket is a few ulps wide.  On return (*ta, za) is on BR0, (*tb, zb)
+   is past the event, on branch *BRB. */
 static int
 locate_event (aj_sim *s, gsl_odeiv2_step *aux, const gsl_odeiv2_system *sys, double t0,
               const double z0[], unsigned br0, double *ta, double za[], double *tb,
               double zb[], unsigned *brb)
 {
-  size_t dim = sys->dimension;
-  double dz0[6], ga[AJ__NEVENTS], gb[AJ__NEVENTS], gm[AJ__NEVENTS], zm[6];
-  int status = sys->function (t0, z0, dz0, sys->params);
+  state_event ev = { .s = s, .aux = aux, .sys = sys, .t0 = t0, .z0 = z0, .br0 = br0,
+                      .za = za, .zb = zb };
+  int status = sys->function (t0, z0, ev.dz0, sys->params);
   if (status != GSL_SUCCESS)
     return status;
-  double a = t0, b = *tb, wa = 1, wb = 1;
-  int last = 0, failures = 0;   /* which end moved last: -1 a, +1 b */
-  memcpy (za, z0, dim * sizeof *za);
-  branch_at (s, a, za, ga);
-  unsigned bb = branch_at (s, b, zb, gb);
-  double tol = 8 * DBL_EPSILON * (fabs (t0) + (b - t0));
-  for (int it = 0; it < 200 && b - a > tol; it++)
-    {
-      unsigned diff = br0 ^ bb;
-      int k = 0;
-      while (k < AJ__NEVENTS - 1 && !(diff >> k & 1))
-        k++;
-      double fa = wa * ga[k], fb = wb * gb[k], tm = NAN;
-      if (fa != fb)
-        tm = a + (b - a) * fa / (fa - fb);
-      if (!(tm > a && tm < b))
-        tm = 0.5 * (a + b);
-      /* A state the single step cannot give (bsimp may refuse a step it
-         would take in parts): bisect instead, and at the third failure
-         keep the bracket found so far. */
-      if (single_step (aux, sys, t0, z0, dz0, tm, zm) != GSL_SUCCESS)
-        {
-          if (++failures == 3)
-            break;
-          tm = 0.5 * (a + b);
-          if (single_step (aux, sys, t0, z0, dz0, tm, zm) != GSL_SUCCESS)
-            continue;
-        }
-      unsigned bm = branch_at (s, tm, zm, gm);
-      if (bm == br0)
-        {
-          a = tm, memcpy (za, zm, dim * sizeof *za), memcpy (ga, gm, sizeof ga);
-          wa = 1, wb = last < 0 ? wb / 2 : 1, last = -1;
-        }
-      else
-        {
-          b = tm, bb = bm, memcpy (zb, zm, dim * sizeof *zb), memcpy (gb, gm, sizeof gb);
-          wb = 1, wa = last > 0 ? wa / 2 : 1, last = 1;
-        }
-    }
-  *ta = a, *tb = b, *brb = bb;
+  memcpy (za, z0, sys->dimension * sizeof *za);
+  branch_at (s, t0, za, ev.ga);
+  ev.bb = branch_at (s, *tb, zb, ev.gb);
+  double ga, gb;
+  state_event_values (&ev, &ga, &gb);
+  *ta = t0;
+  bracket (ta, tb, ga, gb, 8 * DBL_EPSILON * (fabs (t0) + (*tb - t0)), state_event_at, &ev);
+  *brb = ev.bb;
   return GSL_SUCCESS;
 }
 
@@ -622,6 +681,99 @@ aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t, double y[A
         AJ_FAIL (status);
     }
   y[0] += s->offset;
+  return AJ_OK;
+}
+
+/* An event function inside a step for bracket (): its values at the
+   bracket's ends, and the sign at the start (the side before the zero). */
+typedef struct
+{
+  aj_sim *s;
+  const aj_sim_segment *seg;
+  aj__sim_event_fn g;
+  void *data;
+  int positive;                 /* g > 0 before the zero */
+  double ga, gb;
+} step_event;
+
+static int
+step_event_at (double t, void *data, int *past, double *ga, double *gb)
+{
+  step_event *ev = data;
+  double y[AJ_DIM], g;
+  int status = aj__sim_value (ev->s, ev->seg, t, y);
+  if (status == AJ_OK)
+    status = ev->g (ev->s, t, y, ev->data, &g, NULL);
+  if (status != AJ_OK)
+    return status;
+  *past = (g > 0) != ev->positive;
+  *(*past ? &ev->gb : &ev->ga) = g;
+  *ga = ev->ga, *gb = ev->gb;
+  return AJ_OK;
+}
+
+/* The zero of G in [ta, tb] inside SEG, GA and GB its values there: the
+   bracket on aj__sim_value to a few ulps, then at most three Newton steps
+   on exact states, each kept only if |g| falls.  An error delta in the
+   time moves a state by its second derivative times delta^2 / 2, and at a
+   sharp turn (a bounce off a muscle's limit, theta'' of order 1e5) the
+   interpolant's delta is not small enough for that. */
+static int
+step_zero (aj_sim *s, const aj_sim_segment *seg, aj__sim_event_fn g, void *data, double ta,
+           double tb, double ga, double gb, double *t, double y[AJ_DIM])
+{
+  step_event ev = { s, seg, g, data, ga > 0, ga, gb };
+  bracket (&ta, &tb, ga, gb, 4 * DBL_EPSILON * fmax (fabs (ta), fabs (tb)), step_event_at, &ev);
+  *t = 0.5 * (ta + tb);
+  int status = aj_sim_segment_exact (s, seg, *t, y);
+  for (int i = 0; i < 3 && status == AJ_OK; i++)
+    {
+      double gt, dg, gn, yn[AJ_DIM];
+      if ((status = g (s, *t, y, data, &gt, &dg)))
+        return status;
+      double next = *t - gt / dg;
+      if (!(next > seg->t0 && next < seg->t1) || fabs (next - *t) <= 4 * DBL_EPSILON * fabs (*t))
+        break;
+      if ((status = aj_sim_segment_exact (s, seg, next, yn))
+          || (status = g (s, next, yn, data, &gn, NULL)))
+        return status;
+      if (fabs (gn) >= fabs (gt))
+        break;          /* no better: keep what the bracket found */
+      *t = next, y[0] = yn[0], y[1] = yn[1];
+    }
+  return status;
+}
+
+int
+aj__sim_locate (aj_sim *s, const aj_sim_segment *seg, aj__sim_event_fn g, int dir,
+                aj__sim_zero_fn zero, void *data)
+{
+  enum { PROBES = 5 };
+  double tp[PROBES], gp[PROBES];
+  for (int i = 0; i < PROBES; i++)
+    {
+      double y[AJ_DIM];
+      int status = AJ_OK;
+      tp[i] = seg->t0 + (seg->t1 - seg->t0) * i / (PROBES - 1);
+      if (i > 0 && i < PROBES - 1)
+        status = aj__sim_value (s, seg, tp[i], y);
+      if (status == AJ_OK)
+        status = g (s, tp[i], i == 0 ? seg->y0 : i == PROBES - 1 ? seg->y1 : y, data, &gp[i], NULL);
+      if (status != AJ_OK)
+        return status;
+    }
+  for (int i = 0; i + 1 < PROBES; i++)
+    {
+      int down = gp[i] > 0 && gp[i + 1] <= 0, up = gp[i] < 0 && gp[i + 1] >= 0;
+      if (!((down && dir <= 0) || (up && dir >= 0)))
+        continue;
+      double t, y[AJ_DIM];
+      int status = step_zero (s, seg, g, data, tp[i], tp[i + 1], gp[i], gp[i + 1], &t, y);
+      if (status == AJ_OK)
+        status = zero (t, y, down ? -1 : 1, data);
+      if (status != AJ_OK)
+        return status;
+    }
   return AJ_OK;
 }
 

@@ -2,7 +2,6 @@
    convergence with the remaining transient extrapolated), and its
    measurement: extrema where omega = 0, harmonics with FFTW, THD. */
 #include <config.h>
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -94,52 +93,30 @@ start_period (period_measure *m, aj_sim *s, double period, const double y[AJ_DIM
   out->y0[0] = y[0], out->y0[1] = y[1];
 }
 
-/* Omega at time t inside the segment (aj__sim_value); NaN on failure. */
-static double
-omega_at (aj_sim *s, const aj_sim_segment *seg, double t)
+/* The extrema's event function: omega, and omega' from the model. */
+static int
+omega_event (aj_sim *s, double t, const double y[AJ_DIM], void *data, double *g, double *dg)
 {
-  double y[AJ_DIM];
-  return aj__sim_value (s, seg, t, y) == AJ_OK ? y[1] : NAN;
+  (void) data;
+  double dydt[AJ_DIM];
+  int status = dg ? aj__sim_rhs (s, t, y, dydt) : AJ_OK;
+  *g = y[1];
+  if (dg)
+    *dg = dydt[1];
+  return status;
 }
 
-/* The extremum between ta and tb, where omega changes sign: bisection on
-   the interpolant, then Newton on the exact omega (omega' from the model)
-   and the state there to the integrator's accuracy.  An error delta in the
-   time moves theta by theta'' delta^2 / 2, and at a sharp turn (a bounce
-   off a muscle's limit, theta'' of order 1e5) the interpolant's delta is
-   not small enough for that. */
+/* An extremum at (t, y): a maximum where omega falls through zero. */
 static int
-refine (aj_sim *s, const aj_sim_segment *seg, double ta, double tb, double *theta)
+extremum (double t, const double y[AJ_DIM], int dir, void *data)
 {
-  double wa = omega_at (s, seg, ta);
-  for (int i = 0; i < 60 && tb - ta > 4 * DBL_EPSILON * fabs (tb); i++)
-    {
-      double tm = 0.5 * (ta + tb), wm = omega_at (s, seg, tm);
-      if (isnan (wm))
-        AJ_FAIL (GSL_EFAILED);
-      if ((wm > 0) == (wa > 0))
-        ta = tm, wa = wm;
-      else
-        tb = tm;
-    }
-  double y[AJ_DIM], dydt[AJ_DIM], t = 0.5 * (ta + tb), lo = seg->t0, hi = seg->t1;
-  int status = aj_sim_segment_exact (s, seg, t, y);
-  for (int i = 0; i < 3 && status == AJ_OK; i++)
-    {
-      if ((status = aj__sim_rhs (s, t, y, dydt)))
-        return status;
-      double next = t - y[1] / dydt[1];
-      if (!(next > lo && next < hi) || fabs (next - t) <= 4 * DBL_EPSILON * fabs (t))
-        break;
-      double yn[AJ_DIM];
-      if ((status = aj_sim_segment_exact (s, seg, next, yn)))
-        return status;
-      if (fabs (yn[1]) >= fabs (y[1]))
-        break;          /* no better: keep what the bisection found */
-      t = next, y[0] = yn[0], y[1] = yn[1];
-    }
-  *theta = y[0];
-  return status;
+  (void) t;
+  period_measure *m = data;
+  if (dir < 0 && y[0] > m->max)
+    m->max = y[0];
+  if (dir > 0 && y[0] < m->min)
+    m->min = y[0];
+  return 0;
 }
 
 static int
@@ -158,28 +135,9 @@ measure_step (aj_sim *s, const aj_sim_segment *seg, void *data)
         return status;
       w->theta[m->next++] = y[0];
     }
-  /* Sign changes of omega at five points across the step. */
-  enum { PROBES = 5 };
-  double tp[PROBES], wp[PROBES];
-  for (int i = 0; i < PROBES; i++)
-    {
-      tp[i] = seg->t0 + (seg->t1 - seg->t0) * i / (PROBES - 1);
-      wp[i] = i == 0 ? seg->y0[1] : i == PROBES - 1 ? seg->y1[1] : omega_at (s, seg, tp[i]);
-    }
-  for (int i = 0; i + 1 < PROBES; i++)
-    {
-      int is_max = wp[i] > 0 && wp[i + 1] <= 0, is_min = wp[i] < 0 && wp[i + 1] >= 0;
-      if (!is_max && !is_min)
-        continue;
-      double theta = NAN;
-      int status = refine (s, seg, tp[i], tp[i + 1], &theta);
-      if (status)
-        return status;
-      if (is_max && theta > m->max)
-        m->max = theta;
-      if (is_min && theta < m->min)
-        m->min = theta;
-    }
+  int status = aj__sim_locate (s, seg, omega_event, 0, extremum, m);
+  if (status)
+    return status;
   if (seg->y1[0] > m->max)
     m->max = seg->y1[0];
   if (seg->y1[0] < m->min)
