@@ -209,6 +209,19 @@ next_kink (const aj_sim *s, double t)
   return best;
 }
 
+/* The cubic Hermite in theta through the states (theta, omega) Y0 and Y1
+   a step H apart, at the fraction X of the step: theta and its
+   derivative there. */
+static void
+cubic (double h, double x, const double y0[], const double y1[], double y[AJ_DIM])
+{
+  double x2 = x * x, x3 = x2 * x;
+  double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
+  double d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d11 = 3 * x2 - 2 * x;
+  y[0] = h00 * y0[0] + h01 * y1[0] + h * (h10 * y0[1] + h11 * y1[1]);
+  y[1] = d00 * (y0[0] - y1[0]) / h + d10 * y0[1] + d11 * y1[1];
+}
+
 /* ------------------------------------------------------- state events */
 
 /* The model's branch at Z (integration coordinates, z[0] = theta - offset;
@@ -375,11 +388,8 @@ step_events (aj_sim *s, gsl_odeiv2_step *aux, const gsl_odeiv2_system *sys, doub
       int found = 0;
       for (int j = 1; j <= 3 && !found; j++)
         {
-          double x = j / 4.0, x2 = x * x, x3 = x2 * x, yp[AJ_DIM];
-          yp[0] = (2 * x3 - 3 * x2 + 1) * z0[0] + (3 * x2 - 2 * x3) * z[0]
-                  + h * ((x3 - 2 * x2 + x) * z0[1] + (x3 - x2) * z[1]);
-          yp[1] = 6 * (x2 - x) * (z0[0] - z[0]) / h + (3 * x2 - 4 * x + 1) * z0[1]
-                  + (3 * x2 - 2 * x) * z[1];
+          double x = j / 4.0, yp[AJ_DIM];
+          cubic (h, x, z0, z, yp);
           double tp = t0 + x * h;
           if (branch_at (s, tp, yp, NULL) == br0)
             continue;
@@ -648,11 +658,7 @@ state_hermite (const aj_sim_segment *seg, double t, double y[AJ_DIM])
       y[0] = seg->y0[0], y[1] = seg->y0[1];
       return;
     }
-  double x = (t - seg->t0) / h, x2 = x * x, x3 = x2 * x;
-  double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
-  double d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d11 = 3 * x2 - 2 * x;
-  y[0] = h00 * seg->y0[0] + h01 * seg->y1[0] + h * (h10 * seg->y0[1] + h11 * seg->y1[1]);
-  y[1] = d00 * (seg->y0[0] - seg->y1[0]) / h + d10 * seg->y0[1] + d11 * seg->y1[1];
+  cubic (h, (t - seg->t0) / h, seg->y0, seg->y1, y);
 }
 
 int
