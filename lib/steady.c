@@ -176,6 +176,7 @@ typedef struct
   double omega_scale;           /* omega / omega_scale is an angle */
   int angle_periodic;
   double rel, atol;
+  double prior;                 /* the contraction per period known in advance (1: none) */
 } steady_setup;
 
 /* The period-map residual, scaled: theta, and omega / w (w the larger of
@@ -190,23 +191,65 @@ residual (const steady_setup *ss, const double y0[], const double y1[], double *
   return fmax (fabs (dtheta), fabs (y1[1] - y0[1]) / ss->omega_scale);
 }
 
-/* Plain integration: period after period until the boundary states agree.
-   With STOP_AFTER > 0, give up quietly after that many periods, leaving in
-   *RATE the contraction per period they showed (for the automatic choice). */
-static int
-integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
-           unsigned long stop_after, aj_steady *out, double *rate, int *converged,
-           period_measure *m, double prior)
+/* The residuals of the periods integrated so far. */
+typedef struct
 {
-  double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], d_prev = NAN, d_prev2 = NAN, turns = 0;
-  unsigned long k, limit = stop_after ? stop_after : o->max_periods;
-  int status;
-  *converged = 0;
-  *rate = NAN;
+  unsigned long k;              /* periods */
+  double d, d_prev;             /* the last two residuals */
+  double r;                     /* the last period's contraction (NaN: it did not contract) */
+  double rate;                  /* the latest contraction seen (NaN: none) */
+} contraction;
+
+/* Add the residual D of another period, and return what is left of the
+   transient: about d r / (1 - r) for a contraction r per period (small
+   steps of a slow decay are not convergence), INFINITY while the periods
+   do not contract.  Complex multipliers make the residual oscillate, so
+   one small ratio can be luck: r is the larger of the last two.  After a
+   first period under a known fast contraction (PRIOR), d itself. */
+static double
+contraction_add (contraction *c, double d, double prior)
+{
+  double left = INFINITY;
+  c->k++;
+  c->r = NAN;
+  if (c->k >= 2 && c->d > 0 && d < c->d)
+    {
+      c->r = d / c->d;
+      if (c->k >= 3 && c->d_prev > 0)
+        c->r = fmax (c->r, c->d / c->d_prev);
+      left = c->r < 1 ? d * fmax (1, c->r / (1 - c->r)) : INFINITY;
+      c->rate = c->r;
+    }
+  else if (c->k == 1 && prior < 0.01)
+    left = d;
+  c->d_prev = c->d;
+  c->d = d;
+  return left;
+}
+
+/* What plain integration showed. */
+typedef struct
+{
+  int status;                   /* AJ_OK, or the simulation's failure */
+  int converged;                /* a measured period settled */
+  double rate;                  /* the contraction per period (NaN: none seen) */
+  double travel;                /* the range of theta at the period ends */
+} integration;
+
+/* Plain integration: period after period until the boundary states agree,
+   LIMIT periods at the most. */
+static integration
+integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long limit,
+           aj_steady *out)
+{
+  integration it = { AJ_OK, 0, NAN, 0 };
+  contraction c = { 0, NAN, NAN, NAN, NAN };
+  double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], turns = 0;
+  unsigned long k;
   aj_sim_state (s, prev);
   double lowest = prev[0], highest = prev[0], span = NAN, tol_settled = NAN;
   int measured = 1, settled_unmeasured = 0;
-  for (k = 1; k <= limit && !*converged; k++)
+  for (k = 1; k <= limit && !it.converged; k++)
     {
       /* A period is measured as it goes when it may be the steady one (the
          one that converges then needs no further period); the others take
@@ -218,40 +261,25 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
       if (measured)
         start_period (m, s, ss->period, prev, out);
       double t_end = t_start + (double) k * ss->period;
-      if ((status = measured ? aj_sim_run (s, t_end, measure_step, m) : aj__sim_run_capped (s, t_end)))
+      it.status = measured ? aj_sim_run (s, t_end, measure_step, m) : aj__sim_run_capped (s, t_end);
+      if (it.status)
         {
-          if (status == AJ_ELEAVES)
+          if (it.status == AJ_ELEAVES)
             out->periods += k;          /* the period it left in included */
-          return status;
+          return it;
         }
       aj_sim_state (s, y);
       lowest = fmin (lowest, y[0]);
       highest = fmax (highest, y[0]);
       if (measured)
         span = m->max - m->min;
-      double d = residual (ss, prev, y, &turns), r = NAN;
-      /* What is left of the transient is about d r / (1 - r) for a
-         contraction r per period: small steps of a slow decay are not
-         convergence. */
-      double left = INFINITY;
-      if (k >= 2 && d_prev > 0 && d < d_prev)
-        {
-          /* Complex multipliers make the residual oscillate, so one small
-             ratio can be luck: take the larger of the last two. */
-          r = d / d_prev;
-          if (k >= 3 && d_prev2 > 0)
-            r = fmax (r, d_prev / d_prev2);
-          left = r < 1 ? d * fmax (1, r / (1 - r)) : INFINITY;
-          *rate = r;
-        }
-      else if (k == 1 && prior < 0.01)
-        left = d;         /* a known fast contraction: this period settled */
-      double tol = ss->rel * span + ss->atol;
+      double left = contraction_add (&c, residual (ss, prev, y, &turns), ss->prior);
+      double tol = ss->rel * span + ss->atol, d = c.d, r = c.r;
       int settled = d <= 1e-3 * tol || left <= tol;
       /* A period that starts where an unmeasured one settled is the steady
          one (same steps, so the same map), unless the motion turned out
          smaller than the peak-to-peak the tolerance was taken from. */
-      *converged = measured && (settled || (settled_unmeasured && tol_settled <= 2 * tol));
+      it.converged = measured && (settled || (settled_unmeasured && tol_settled <= 2 * tol));
       settled_unmeasured = settled && !measured;
       tol_settled = tol;
       /* Measure the next period when it may be the steady one: the first
@@ -259,18 +287,26 @@ integrate (aj_sim *s, const steady_setup *ss, const aj_steady_options *o,
          contraction predicts it within ten times the tolerance. */
       measured = k < 2 || settled
                  || (r < 1 && (r * d <= 1e-3 * tol || r * d * fmax (1, r / (1 - r)) <= 10 * tol));
-      d_prev2 = d_prev;
-      d_prev = d;
       prev[0] = y[0], prev[1] = y[1];
     }
   out->periods += k - 1;
   out->turns = turns;
-  if (!*converged && !stop_after)
-    {
-      out->spins = highest - lowest >= AJ_TWO_PI;
-      AJ_FAIL (out->spins ? AJ_ESPIN : AJ_ENOCONVERGE);
-    }
-  return AJ_OK;
+  it.rate = c.rate;
+  it.travel = highest - lowest;
+  return it;
+}
+
+/* Plain integration to convergence within MAX_PERIODS, else AJ_ESPIN
+   (theta travelled a turn or more) or AJ_ENOCONVERGE. */
+static int
+converge (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long max_periods,
+          aj_steady *out)
+{
+  integration it = integrate (s, ss, m, max_periods, out);
+  if (it.status || it.converged)
+    return it.status;
+  out->spins = it.travel >= AJ_TWO_PI;
+  AJ_FAIL (out->spins ? AJ_ESPIN : AJ_ENOCONVERGE);
 }
 
 /* Newton on P(y) - y = 0 from the current state; 1 in *FOUND on success,
@@ -331,15 +367,113 @@ shoot (aj_sim *s, const steady_setup *ss, aj_steady *out, int *found)
   return aj__sim_restart (s, t0, best);
 }
 
+/* The period map's set-up.  Its tolerance is never tighter than half the
+   integrator's rtol (relative to the peak-to-peak, so rtol of the
+   amplitude): a period of steps leaves errors of about rtol of the state,
+   and a tighter target is never met (it ran to the step cap).  Not rtol of
+   the peak-to-peak: the state then settles only to within the accuracy
+   asked of p2p (--accuracy sets rtol to half of it), and near resonance
+   p2p was off by up to 1.1 times it.  With the linear decay rate known,
+   the contraction per period is known in advance. */
+static steady_setup
+setup (aj_sim *s, const aj_steady_options *o)
+{
+  const aj_params *p = aj__sim_params (s);
+  steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq, fmax (AJ_TWO_PI * o->freq, o->fastest),
+                      /* Without passive stiffness the model is 2 pi periodic in theta,
+                         and a periodic state may advance by whole turns each period. */
+                      p != NULL && p->eta_p == 0,
+                      fmax (o->tol, aj__sim_rtol (s) / 2), o->atol, 1 };
+  ss.prior = o->decay > 0 ? exp (-o->decay * ss.period) : 1;
+  return ss;
+}
+
+/* Let a transient die for SETTLE when that is shorter than PERIOD. */
+static int
+run_out (aj_sim *s, double settle, double period, aj_steady *out)
+{
+  int status = settle < period ? aj_sim_run (s, aj_sim_time (s) + settle, NULL, NULL) : AJ_OK;
+  if (status == AJ_ELEAVES)
+    out->periods = 1;           /* left within the first period */
+  return status;
+}
+
+/* Nonzero when O is fit for W. */
+static int
+options_ok (const aj_steady_ws *w, const aj_steady_options *o)
+{
+  return isfinite (o->freq) && o->freq > 0 && o->tol > 0 && o->atol >= 0 && o->max_periods > 0
+         && o->decay >= 0 && isfinite (o->decay) && o->fastest >= 0 && isfinite (o->fastest)
+         && o->nharm >= 1 && o->nharm <= AJ_MAX_HARMONICS && 2 * o->nharm < w->n
+         && o->samples == w->n && (unsigned) o->method <= AJ_STEADY_HB;
+}
+
+/* The results set before an orbit is looked for. */
+static void
+clear (aj_steady *out)
+{
+  out->periods = 0;
+  out->newton = 0;
+  out->shot = 0;
+  out->spins = 0;
+  out->turns = 0;
+  out->floquet_max = NAN;
+  out->unstable = 0;
+  out->floquet[0] = out->floquet[1] = gsl_complex_rect (NAN, NAN);
+}
+
+/* Measure one period from the current state, on the orbit. */
+static int
+measure_one (aj_sim *s, const steady_setup *ss, period_measure *m, aj_steady *out)
+{
+  double y[AJ_DIM];
+  aj_sim_state (s, y);
+  start_period (m, s, ss->period, y, out);
+  int status = aj_sim_run (s, m->t0 + ss->period, measure_step, m);
+  if (status == AJ_ELEAVES)
+    out->periods++;
+  return status;
+}
+
+/* The results from the measured period M: harmonics, extrema, THD. */
+static int
+report (aj_steady_ws *w, const aj_steady_options *o, const steady_setup *ss,
+        const period_measure *m, aj_steady *out)
+{
+  if (m->next != w->n)
+    AJ_FAIL (GSL_ESANITY);
+  int status = aj_spectrum_harmonics (w->sp, w->theta, o->nharm, out->h);
+  if (status)
+    return status;
+  /* The samples start at w t0; harmonics are quoted relative to
+     sin (n (w t + phase)). */
+  double shift = o->phase + ss->w * m->t0;
+  for (size_t n = 1; n <= o->nharm; n++)
+    {
+      aj_harmonic *h = &out->h[n];
+      h->phase = aj__wrap (h->phase - (double) n * shift);
+      h->cos_coef = h->amp * sin (h->phase);
+      h->sin_coef = h->amp * cos (h->phase);
+    }
+  out->nharm = o->nharm;
+  out->max = m->max;
+  out->min = m->min;
+  out->p2p = m->max - m->min;
+  out->ext = m->max - o->reference;
+  out->fl = o->reference - m->min;
+  out->mean = out->h[0].cos_coef;
+  out->bias = out->mean - o->reference;
+  out->thd = aj_spectrum_thd (out->h, o->nharm);
+  out->spins = out->turns != 0 || out->p2p >= AJ_TWO_PI;
+  return AJ_OK;
+}
+
 /* aj_steady_state within the joint's range, theta in [RANGE_LO, RANGE_HI]. */
 static int
 steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady *out,
               double range_lo, double range_hi)
 {
-  if (!(isfinite (o->freq) && o->freq > 0 && o->tol > 0 && o->atol >= 0 && o->max_periods > 0
-        && o->decay >= 0 && isfinite (o->decay) && o->fastest >= 0 && isfinite (o->fastest))
-      || o->nharm < 1 || o->nharm > AJ_MAX_HARMONICS || 2 * o->nharm >= w->n
-      || o->samples != w->n || (unsigned) o->method > AJ_STEADY_HB)
+  if (!options_ok (w, o))
     AJ_FAIL (GSL_EINVAL);
   const aj_params *p = aj__sim_params (s);
   if (p != NULL && p->drive == AJ_DRIVE_STEP)   /* a step has no periodic state */
@@ -353,57 +487,31 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
         AJ_FAIL (AJ_ELEAVES);
       return status;
     }
-  /* The period map's tolerance is never tighter than half the
-     integrator's rtol (relative to the peak-to-peak, so rtol of the
-     amplitude): a period of steps leaves errors of about rtol of the
-     state, and a tighter target is never met (it ran to the step cap).
-     Not rtol of the peak-to-peak: the state then settles only to within
-     the accuracy asked of p2p (--accuracy sets rtol to half of it), and
-     near resonance p2p was off by up to 1.1 times it. */
-  steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq, fmax (AJ_TWO_PI * o->freq, o->fastest),
-                      /* Without passive stiffness the model is 2 pi periodic in theta,
-                         and a periodic state may advance by whole turns each period. */
-                      p != NULL && p->eta_p == 0,
-                      fmax (o->tol, aj__sim_rtol (s) / 2), o->atol };
+  steady_setup ss = setup (s, o);
   int status, converged = 0, found = 0;
-  double rate = NAN, y[AJ_DIM];
+  double y[AJ_DIM], prior = ss.prior;
   period_measure m = { .w = w, .period = 1 / o->freq, .next = 1, .lo = range_lo,
                        .hi = range_hi };
-  /* With the linear decay rate known: let a transient that dies well
-     within a period die first (its phase does not matter: harmonics are
-     quoted relative to the drive whatever the start), and know the
-     contraction per period in advance. */
-  double prior = o->decay > 0 ? exp (-o->decay * ss.period) : 1;
-  out->periods = 0;
-  out->newton = 0;
-  out->shot = 0;
-  out->spins = 0;
-  out->turns = 0;
-  out->floquet_max = NAN;
-  out->unstable = 0;
-  out->floquet[0] = out->floquet[1] = gsl_complex_rect (NAN, NAN);
+  clear (out);
   aj_sim_state (s, y);
   if (!(y[0] >= m.lo && y[0] <= m.hi))
     AJ_FAIL (AJ_ELEAVES);       /* it starts outside */
-  if (o->decay > 0 && o->method != AJ_STEADY_SHOOTING)
-    {
-      double settle = log (1 / ss.rel) / o->decay;
-      if (settle < ss.period && (status = aj_sim_run (s, aj_sim_time (s) + settle, NULL, NULL)))
-        {
-          if (status == AJ_ELEAVES)
-            out->periods = 1;   /* left within the first period */
-          return status;
-        }
-    }
+  /* With the linear decay rate known, let a transient that dies well
+     within a period die first (its phase does not matter: harmonics are
+     quoted relative to the drive whatever the start). */
+  if (o->decay > 0 && o->method != AJ_STEADY_SHOOTING
+      && (status = run_out (s, log (1 / ss.rel) / o->decay, ss.period, out)))
+    return status;
 
   if (o->method == AJ_STEADY_AUTO)
     {
       /* Two periods show the contraction; shoot when many more would be
          needed to reach the tolerance. */
-      if ((o->decay == 0 || prior < 0.2)
-          && (status = integrate (s, &ss, o, 2, out, &rate, &converged, &m, prior)))
-        return status;
-      if (!converged && !(rate < 0.2))
+      integration trial = { AJ_OK, 0, NAN, 0 };
+      if ((o->decay == 0 || prior < 0.2) && (trial = integrate (s, &ss, &m, 2, out)).status)
+        return trial.status;
+      converged = trial.converged;
+      if (!converged && !(trial.rate < 0.2))
         if ((status = shoot (s, &ss, out, &found)))
           return status;
     }
@@ -413,7 +521,7 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
         return status;
     }
   if (!converged && !found)
-    if ((status = integrate (s, &ss, o, 0, out, &rate, &converged, &m, prior)))
+    if ((status = converge (s, &ss, &m, o->max_periods, out)))
       return status;
   if (!found && o->floquet)
     {
@@ -423,43 +531,10 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
         return status;
       multipliers (mono, out);
     }
-  if (found)
-    {
-      /* Shooting put the simulation on the orbit: measure one period. */
-      aj_sim_state (s, y);
-      start_period (&m, s, ss.period, y, out);
-      if ((status = aj_sim_run (s, m.t0 + ss.period, measure_step, &m)))
-        {
-          if (status == AJ_ELEAVES)
-            out->periods++;
-          return status;
-        }
-    }
-  if (m.next != w->n)
-    AJ_FAIL (GSL_ESANITY);
-  if ((status = aj_spectrum_harmonics (w->sp, w->theta, o->nharm, out->h)))
+  /* Shooting put the simulation on the orbit: measure one period. */
+  if (found && (status = measure_one (s, &ss, &m, out)))
     return status;
-  /* The samples start at w t0; harmonics are quoted relative to
-     sin (n (w t + phase)). */
-  double shift = o->phase + ss.w * m.t0;
-  for (size_t n = 1; n <= o->nharm; n++)
-    {
-      aj_harmonic *h = &out->h[n];
-      h->phase = aj__wrap (h->phase - (double) n * shift);
-      h->cos_coef = h->amp * sin (h->phase);
-      h->sin_coef = h->amp * cos (h->phase);
-    }
-  out->nharm = o->nharm;
-  out->max = m.max;
-  out->min = m.min;
-  out->p2p = m.max - m.min;
-  out->ext = m.max - o->reference;
-  out->fl = o->reference - m.min;
-  out->mean = out->h[0].cos_coef;
-  out->bias = out->mean - o->reference;
-  out->thd = aj_spectrum_thd (out->h, o->nharm);
-  out->spins = out->turns != 0 || out->p2p >= AJ_TWO_PI;
-  return AJ_OK;
+  return report (w, o, &ss, &m, out);
 }
 
 void
