@@ -19,6 +19,60 @@ clip_sides (double d, double side[2])
   return d / 2;
 }
 
+/* At a kink, what the one-sided derivatives add to the mean ones, and
+   which kinks (AJ_KINK_*). */
+typedef struct
+{
+  double theta[2], omega[2];
+  unsigned kinks;
+} sides;
+
+/* The end stops' part of torque (): added to OUT's torque and, with
+   DERIVS, to its derivatives and SD. */
+static inline void
+stop_torque (const aj_params *p, double theta, double omega, aj_torque *out, const int derivs,
+             sides *sd)
+{
+  /* End stops: a penalty spring k_s and a damper c_s that acts only while
+     the joint moves deeper (asymjoint(7) section 2). */
+  if (!(theta < p->joint_lo || theta > p->joint_hi
+        || (derivs && (theta == p->joint_lo || theta == p->joint_hi))))
+    return;
+  double ks = p->stop_stiffness;
+  double cs_ = aj__stop_c (p);
+  int low = theta <= p->joint_lo;
+  /* depth into the stop and the velocity that deepens it, both >= 0 */
+  double depth = low ? p->joint_lo - theta : theta - p->joint_hi;
+  double deeper = low ? -omega : omega;
+  double sgn = low ? 1 : -1;        /* the stop's torque pushes back out */
+  if (depth > 0)          /* on the stop itself: nothing yet */
+    out->torque += sgn * (ks * depth + cs_ * fmax (deeper, 0));
+  if (derivs)
+    {
+      /* d/dtheta of sgn ks depth is -ks on the stop's side; deeper
+         motion is omega < 0 at lo, omega > 0 at hi */
+      int deep_side = low ? 0 : 1;
+      if (depth == 0)
+        {
+          sd->kinks |= AJ_KINK_STOP;
+          out->d_theta -= ks / 2;
+          sd->theta[deep_side] -= ks / 2, sd->theta[1 - deep_side] += ks / 2;
+        }
+      else
+        {
+          out->d_theta -= ks;
+          if (deeper > 0)
+            out->d_omega -= cs_;
+          else if (deeper == 0)
+            {
+              sd->kinks |= AJ_KINK_STOP_DAMPING;
+              out->d_omega -= cs_ / 2;
+              sd->omega[deep_side] -= cs_ / 2, sd->omega[1 - deep_side] += cs_ / 2;
+            }
+        }
+    }
+}
+
 /* The torque, and with DERIVS its derivatives: one body for both, inlined
    with a constant DERIVS so that the right-hand side (the hot path: every
    stage of every step) does none of the derivative arithmetic.  FORCES,
@@ -44,9 +98,7 @@ torque (const aj_params *p, double theta, double omega, const double u[2], aj_to
   double scale[2] = { p->mu_j, p->mu_j * p->mu_m };
 
   double muscle = 0, d_theta = 0, d_omega = 0;
-  /* At a kink, what the one-sided derivatives add to the mean ones. */
-  double side_theta[2] = { 0, 0 }, side_omega[2] = { 0, 0 };
-  unsigned kinks = 0;
+  sides sd = { { 0, 0 }, { 0, 0 }, 0 };
   for (int i = 0; i < 2; i++)
     {
       double force = eta[i] * (1 - u[i] * (1 - lmin[i]) - len[i]) - dlen[i] * omega;
@@ -72,15 +124,15 @@ torque (const aj_params *p, double theta, double omega, const double u[2], aj_to
           if (derivs && force == 0)
             {
               double st[2], so[2];
-              kinks |= i == AJ_FL ? AJ_KINK_TENSION_FL : AJ_KINK_TENSION_EXT;
+              sd.kinks |= i == AJ_FL ? AJ_KINK_TENSION_FL : AJ_KINK_TENSION_EXT;
               f_theta = clip_sides (f_theta, st);
               f_omega = clip_sides (f_omega, so);
               /* the activation only grows into tension (dF/du <= 0) */
               f_u = f_u < 0 ? f_u : 0;
               for (int k = 0; k < 2; k++)
                 {
-                  side_theta[k] += scale[i] * (st[k] - f_theta) * arm[i];
-                  side_omega[k] += scale[i] * (so[k] - f_omega) * arm[i];
+                  sd.theta[k] += scale[i] * (st[k] - f_theta) * arm[i];
+                  sd.omega[k] += scale[i] * (so[k] - f_omega) * arm[i];
                 }
             }
           else
@@ -107,52 +159,14 @@ torque (const aj_params *p, double theta, double omega, const double u[2], aj_to
       out->d_omega = d_omega - 1;
     }
 
-  /* End stops: a penalty spring k_s and a damper c_s that acts only while
-     the joint moves deeper (asymjoint(7) section 2). */
-  if (theta < p->joint_lo || theta > p->joint_hi || (derivs && (theta == p->joint_lo
-                                                                || theta == p->joint_hi)))
-    {
-      double ks = p->stop_stiffness;
-      double cs_ = aj__stop_c (p);
-      int low = theta <= p->joint_lo;
-      /* depth into the stop and the velocity that deepens it, both >= 0 */
-      double depth = low ? p->joint_lo - theta : theta - p->joint_hi;
-      double deeper = low ? -omega : omega;
-      double sgn = low ? 1 : -1;        /* the stop's torque pushes back out */
-      if (depth > 0)          /* on the stop itself: nothing yet */
-        out->torque += sgn * (ks * depth + cs_ * fmax (deeper, 0));
-      if (derivs)
-        {
-          /* d/dtheta of sgn ks depth is -ks on the stop's side; deeper
-             motion is omega < 0 at lo, omega > 0 at hi */
-          int deep_side = low ? 0 : 1;
-          if (depth == 0)
-            {
-              kinks |= AJ_KINK_STOP;
-              out->d_theta -= ks / 2;
-              side_theta[deep_side] -= ks / 2, side_theta[1 - deep_side] += ks / 2;
-            }
-          else
-            {
-              out->d_theta -= ks;
-              if (deeper > 0)
-                out->d_omega -= cs_;
-              else if (deeper == 0)
-                {
-                  kinks |= AJ_KINK_STOP_DAMPING;
-                  out->d_omega -= cs_ / 2;
-                  side_omega[deep_side] -= cs_ / 2, side_omega[1 - deep_side] += cs_ / 2;
-                }
-            }
-        }
-    }
+  stop_torque (p, theta, omega, out, derivs, &sd);
   if (derivs)
     {
-      out->kinks = kinks;
+      out->kinks = sd.kinks;
       for (int k = 0; k < 2; k++)
         {
-          out->d_theta_side[k] = out->d_theta + side_theta[k];
-          out->d_omega_side[k] = out->d_omega + side_omega[k];
+          out->d_theta_side[k] = out->d_theta + sd.theta[k];
+          out->d_omega_side[k] = out->d_omega + sd.omega[k];
         }
     }
 }
