@@ -783,6 +783,53 @@ aj__sim_locate (aj_sim *s, const aj_sim_segment *seg, aj__sim_event_fn g, int di
   return AJ_OK;
 }
 
+/* One step of driver D over SYS from (*t, z) toward TARGET, within the
+   caps on steps and interruption. */
+static int
+evolve (aj_sim *s, gsl_odeiv2_driver *d, const gsl_odeiv2_system *sys, double *t,
+        double target, double *h, double z[])
+{
+  if (s->stats.steps >= s->o.max_steps)
+    AJ_FAIL (GSL_EMAXITER);
+  if (s->o.cancel && *s->o.cancel)
+    AJ_FAIL (AJ_EINTERRUPTED);
+  int status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, sys, t, target, h, z);
+  if (status != GSL_SUCCESS)
+    AJ_FAIL (status);
+  if (!(isfinite (z[0]) && isfinite (z[1])))
+    AJ_FAIL (GSL_EBADFUNC);
+  s->stats.steps++;
+  return AJ_OK;
+}
+
+/* The end of the step just taken, for an observer: y' and y'' there (into
+   s->dy, s->ddy) and SEG's end.  A step that LANDED just past an event
+   ends its segment with the old branch's derivatives, taken just before
+   it, at (t_before, y_before). */
+static int
+end_segment (aj_sim *s, int landed, double t_before, const double y_before[],
+             aj_sim_segment *seg)
+{
+  gsl_odeiv2_driver *d = s->e->driver;
+  /* A one-step stepper that evaluated f at the step's end already has y'
+     there (the multistep ones' dydt_out is their own). */
+  int known = d->s->type->gives_exact_dydt_out && s->e->kind != AJ_STEPPER_MSADAMS
+              && s->e->kind != AJ_STEPPER_MSBDF && !landed;
+  if (known)
+    memcpy (s->dy, d->e->dydt_out, sizeof s->dy);
+  int status = derivatives (s, s->t, s->y, s->dy, s->ddy, known);
+  if (status != GSL_SUCCESS)
+    AJ_FAIL (status);
+  s->have_derivs = 1;
+  seg->t1 = s->t;
+  aj_sim_state (s, seg->y1);
+  memcpy (seg->dy1, s->dy, sizeof seg->dy1);
+  memcpy (seg->ddy1, s->ddy, sizeof seg->ddy1);
+  if (landed && (status = derivatives (s, t_before, y_before, seg->dy1, seg->ddy1, 0)))
+    AJ_FAIL (status);
+  return AJ_OK;
+}
+
 static int
 run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
 {
@@ -805,10 +852,6 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
     }
   while (s->t < t_end)
     {
-      if (s->stats.steps >= s->o.max_steps)
-        AJ_FAIL (GSL_EMAXITER);
-      if (s->o.cancel && *s->o.cancel)
-        AJ_FAIL (AJ_EINTERRUPTED);
       aj_sim_segment seg;
       if (obs != NULL)
         {
@@ -819,14 +862,10 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
         }
       if (s->h > hmax)
         s->h = hmax;
-      double target = fmin (t_end, kink), t_prev = s->t, y_prev[AJ_DIM] = { s->y[0], s->y[1] };
-      int status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->sys, &s->t, target,
-                                            &s->h, s->y);
-      if (status != GSL_SUCCESS)
-        AJ_FAIL (status);
-      if (!(isfinite (s->y[0]) && isfinite (s->y[1])))
-        AJ_FAIL (GSL_EBADFUNC);
-      s->stats.steps++;
+      double t_prev = s->t, y_prev[AJ_DIM] = { s->y[0], s->y[1] };
+      int status = evolve (s, d, &s->sys, &s->t, fmin (t_end, kink), &s->h, s->y);
+      if (status)
+        return status;
       /* A step that crossed a state event ends just past it instead: the
          stepper restarts there on the new branch. */
       int landed = 0;
@@ -849,23 +888,8 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
         AJ_FAIL (AJ_ELEAVES);   /* the state stays valid to run on from */
       if (obs != NULL)
         {
-          /* A one-step stepper that evaluated f at the step's end already
-             has y' there (the multistep ones' dydt_out is their own). */
-          int known = d->s->type->gives_exact_dydt_out && s->e->kind != AJ_STEPPER_MSADAMS
-                      && s->e->kind != AJ_STEPPER_MSBDF && !landed;
-          if (known)
-            memcpy (s->dy, d->e->dydt_out, sizeof s->dy);
-          if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy, known)) != GSL_SUCCESS)
-            AJ_FAIL (status);
-          s->have_derivs = 1;
-          seg.t1 = s->t;
-          aj_sim_state (s, seg.y1);
-          memcpy (seg.dy1, s->dy, sizeof seg.dy1);
-          memcpy (seg.ddy1, s->ddy, sizeof seg.ddy1);
-          /* The segment's own branch ends at the event: its derivatives
-             there are the old branch's, taken just before it. */
-          if (landed && (status = derivatives (s, t_before, y_before, seg.dy1, seg.ddy1, 0)))
-            AJ_FAIL (status);
+          if ((status = end_segment (s, landed, t_before, y_before, &seg)))
+            return status;
           if ((status = obs (s, &seg, data)) != 0)
             return status;
         }
@@ -1027,18 +1051,10 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
   *lo = *hi = y0[0];
   while (t < t_end)
     {
-      if (s->stats.steps >= s->o.max_steps)
-        AJ_FAIL (GSL_EMAXITER);
-      if (s->o.cancel && *s->o.cancel)
-        AJ_FAIL (AJ_EINTERRUPTED);
       double t_prev = t, z_prev[6];
       memcpy (z_prev, z, sizeof z_prev);
-      status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->var, &t, fmin (t_end, kink), &h, z);
-      if (status != GSL_SUCCESS)
-        AJ_FAIL (status);
-      if (!(isfinite (z[0]) && isfinite (z[1])))
-        AJ_FAIL (GSL_EBADFUNC);
-      s->stats.steps++;
+      if ((status = evolve (s, d, &s->var, &t, fmin (t_end, kink), &h, z)))
+        return status;
       if (s->events)
         {
           double t_before, z_before[6];
