@@ -96,6 +96,44 @@ point_for (const aj_map_spec *m, const aj_params *base)
   return aj_point_alloc (base, &m->sim, &so);
 }
 
+/* The operating point's linear summary (aj-linear's keys) into V; its
+   response at p->freq into *AT, which serves the linear metrics too. */
+static int
+summary_metrics (aj_point *pt, double v[], aj_response_point *at)
+{
+  aj_summary sm;
+  aj_step_info si;
+  int status = aj_point_summary (pt, &sm);
+  if (status || (status = aj_linear_step_info (&sm.lin, &si)))
+    return status;
+  v[AJ_METRIC_WN] = sm.lin.wn;
+  v[AJ_METRIC_ZETA] = sm.lin.zeta;
+  v[AJ_METRIC_DC_GAIN] = sm.dc_gain;
+  v[AJ_METRIC_BANDWIDTH] = sm.bandwidth;
+  v[AJ_METRIC_RESONANCE_FREQ] = sm.resonance_freq;
+  v[AJ_METRIC_RESONANCE_PEAK] = sm.resonance_peak;
+  v[AJ_METRIC_OVERSHOOT] = si.overshoot;
+  v[AJ_METRIC_SETTLING_TIME] = si.settling_time;
+  *at = sm.at;
+  return AJ_OK;
+}
+
+/* The steady state's metrics into V (the linear p2p already there). */
+static void
+steady_metrics (const aj_steady *st, double v[])
+{
+  v[AJ_METRIC_P2P] = st->p2p;
+  v[AJ_METRIC_BIAS] = st->bias;
+  v[AJ_METRIC_AMP1] = st->h[1].amp;
+  v[AJ_METRIC_PHASE1] = st->h[1].phase;
+  v[AJ_METRIC_THD] = st->thd;
+  v[AJ_METRIC_EXT] = st->ext;
+  v[AJ_METRIC_FL] = st->fl;
+  /* No linear motion to compare with (no drive reaches the linear model:
+     amplitude 0, mu_j 0, gating at zero activation): undefined. */
+  v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st->p2p / v[AJ_METRIC_LIN_P2P] : NAN;
+}
+
 static int
 eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[])
 {
@@ -110,24 +148,8 @@ eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[]
     v[k] = NAN;
   if ((need_nl || want_lin || want_summary) && (status = aj_point_set_params (pt, p)))
     return status;
-  if (want_summary)
-    {
-      /* The operating point's linear summary (aj-linear's keys); its
-         response at p->freq serves the linear metrics too. */
-      aj_summary sm;
-      aj_step_info si;
-      if ((status = aj_point_summary (pt, &sm)) || (status = aj_linear_step_info (&sm.lin, &si)))
-        return status;
-      v[AJ_METRIC_WN] = sm.lin.wn;
-      v[AJ_METRIC_ZETA] = sm.lin.zeta;
-      v[AJ_METRIC_DC_GAIN] = sm.dc_gain;
-      v[AJ_METRIC_BANDWIDTH] = sm.bandwidth;
-      v[AJ_METRIC_RESONANCE_FREQ] = sm.resonance_freq;
-      v[AJ_METRIC_RESONANCE_PEAK] = sm.resonance_peak;
-      v[AJ_METRIC_OVERSHOOT] = si.overshoot;
-      v[AJ_METRIC_SETTLING_TIME] = si.settling_time;
-      r.lin = sm.at;
-    }
+  if (want_summary && (status = summary_metrics (pt, v, &r.lin)))
+    return status;
   /* The prediction only when a metric asks for it (and the summary has
      not given it). */
   unsigned what = (want_lin && !want_summary ? AJ_POINT_LINEAR : 0) | (need_nl ? AJ_POINT_STEADY : 0);
@@ -165,16 +187,7 @@ eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[]
             out[k] = m->metrics[k] == AJ_METRIC_FLOQUET ? st->floquet_max : NAN;
           return status;
         }
-      v[AJ_METRIC_P2P] = st->p2p;
-      v[AJ_METRIC_BIAS] = st->bias;
-      v[AJ_METRIC_AMP1] = st->h[1].amp;
-      v[AJ_METRIC_PHASE1] = st->h[1].phase;
-      v[AJ_METRIC_THD] = st->thd;
-      v[AJ_METRIC_EXT] = st->ext;
-      v[AJ_METRIC_FL] = st->fl;
-      /* No linear motion to compare with (no drive reaches the linear
-         model: amplitude 0, mu_j 0, gating at zero activation): undefined. */
-      v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st->p2p / v[AJ_METRIC_LIN_P2P] : NAN;
+      steady_metrics (st, v);
     }
   if (wants (m, AJ_METRIC_RELAX, AJ_METRIC_RELAX))
     {
