@@ -238,6 +238,60 @@ aj_map_rows (const aj_map_spec *m)
   return m->row_count && m->row_count < n ? m->row_count : n;
 }
 
+/* The threads for NPOINTS points. */
+static int
+thread_count (const aj_map_spec *m, size_t npoints)
+{
+  int threads = m->threads;
+#ifdef _OPENMP
+  if (threads <= 0)
+    threads = omp_get_max_threads ();
+#else
+  threads = 1;
+#endif
+  /* One cap for both (OMP_NUM_THREADS can ask for more threads than the
+     runtime can start: 100000 crashed it), and no thread without a point. */
+  if (threads > AJ_MAP_THREADS_MAX)
+    threads = AJ_MAP_THREADS_MAX;
+  if ((size_t) threads > npoints)
+    threads = (int) npoints;
+  return threads;
+}
+
+/* One thread's share: points from the window WIN until it is empty or
+   stopped, each evaluated on the thread's own workspace into its row's
+   slot (of SLOTS). */
+static void
+work (const aj_map_spec *m, const aj_params *base, grid *g, aj__window *win, size_t slots)
+{
+  aj_point *pt = point_for (m, base);
+  int ws_status = pt == NULL ? GSL_ENOMEM : AJ_OK;
+  size_t row, ix;
+  if (ws_status)
+    aj__window_stop (win, ws_status);
+  while (!ws_status && aj__window_take (win, &row, &ix))
+    {
+      size_t slot = (row % slots) * g->nx + ix;
+      aj_params p;
+      int st = aj_map_params (m, base, ix, g->first + row * g->step, &p);
+      double *out = g->values + slot * m->nmetrics;
+      if (!st)
+        st = eval_point (pt, m, &p, out);
+      /* An interrupted point is no result: the run stops before its row. */
+      if (st == AJ_EINTERRUPTED)
+        {
+          aj__window_stop (win, st);
+          break;
+        }
+      if (st && st != AJ_EUNSTABLE && st != AJ_ELEAVES)
+        for (size_t k = 0; k < m->nmetrics; k++)
+          out[k] = NAN;
+      g->status[slot] = st;
+      aj__window_done (win, row);
+    }
+  aj_point_free (pt);
+}
+
 int
 aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void *data)
 {
@@ -270,48 +324,8 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
   for (size_t ix = 0; ix < g.nx; ix++)
     g.xs[ix] = aj_axis_value (&m->x, ix);
 
-  int threads = m->threads;
-#ifdef _OPENMP
-  if (threads <= 0)
-    threads = omp_get_max_threads ();
-#else
-  threads = 1;
-#endif
-  /* One cap for both (OMP_NUM_THREADS can ask for more threads than the
-     runtime can start: 100000 crashed it), and no thread without a point. */
-  if (threads > AJ_MAP_THREADS_MAX)
-    threads = AJ_MAP_THREADS_MAX;
-  if ((size_t) threads > nrows * g.nx)
-    threads = (int) (nrows * g.nx);
-#pragma omp parallel num_threads (threads)
-  {
-    aj_point *pt = point_for (m, base);
-    int ws_status = pt == NULL ? GSL_ENOMEM : AJ_OK;
-    size_t row, ix;
-    if (ws_status)
-      aj__window_stop (&win, ws_status);
-    while (!ws_status && aj__window_take (&win, &row, &ix))
-      {
-        size_t slot = (row % slots) * g.nx + ix;
-        aj_params p;
-        int st = aj_map_params (m, base, ix, g.first + row * g.step, &p);
-        double *out = g.values + slot * m->nmetrics;
-        if (!st)
-          st = eval_point (pt, m, &p, out);
-        /* An interrupted point is no result: the run stops before its row. */
-        if (st == AJ_EINTERRUPTED)
-          {
-            aj__window_stop (&win, st);
-            break;
-          }
-        if (st && st != AJ_EUNSTABLE && st != AJ_ELEAVES)
-          for (size_t k = 0; k < m->nmetrics; k++)
-            out[k] = NAN;
-        g.status[slot] = st;
-        aj__window_done (&win, row);
-      }
-    aj_point_free (pt);
-  }
+#pragma omp parallel num_threads (thread_count (m, nrows * g.nx))
+  work (m, base, &g, &win, slots);
   status = aj__window_status (&win);
   aj__window_free (&win);
   free (g.values), free (g.xs), free (g.status);
