@@ -73,8 +73,10 @@ main (void)
   is_rel (r.tau_relax, want, 1e-6, "tau_relax = closed-form first crossing to 1e-6");
   is_rel (r.tau_lin, want, 1e-10, "tau_lin = the same");
   o.criterion = AJ_RELAX_SETTLE;
-  ok (aj_relax_run (s, &p, &o, &r2) == AJ_OK && r2.tau_relax >= r.tau_relax, "settle >= first (%g >= %g)",
-      r2.tau_relax, r.tau_relax);
+  /* run first: ok ()'s arguments are evaluated in no set order */
+  int settled = aj_relax_run (s, &p, &o, &r2) == AJ_OK;
+  ok (settled && r2.tau_relax >= r.tau_relax, "settle >= first (%g >= %g)", r2.tau_relax,
+      r.tau_relax);
   /* the last extremum above the band is n = ceil (wd / (s pi)) - 1 half periods in */
   double sg = 1 / (2 * 2.3), wd = sqrt (4 * 2.3 * 37.4 - 1) / (2 * 2.3);
   long n = (long) ceil (wd / (sg * M_PI)) - 1;
