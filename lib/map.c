@@ -134,6 +134,21 @@ steady_metrics (const aj_steady *st, double v[])
   v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st->p2p / v[AJ_METRIC_LIN_P2P] : NAN;
 }
 
+/* The row of a point without an orbit (STATUS): one that left the joint's
+   range reports only the cost of finding out, one not the attractor only
+   its multiplier. */
+static void
+no_orbit (const aj_map_spec *m, const double v[], int status, double out[])
+{
+  for (size_t k = 0; k < m->nmetrics; k++)
+    {
+      aj_metric mk = m->metrics[k];
+      int kept = status == AJ_ELEAVES ? mk == AJ_METRIC_PERIODS || mk == AJ_METRIC_EVALS
+                                      : mk == AJ_METRIC_FLOQUET;
+      out[k] = kept ? v[mk] : NAN;
+    }
+}
+
 static int
 eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[])
 {
@@ -172,19 +187,9 @@ eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[]
       v[AJ_METRIC_FLOQUET] = st->floquet_max;
       v[AJ_METRIC_PERIODS] = (double) st->periods;
       v[AJ_METRIC_EVALS] = (double) r.cost.rhs_evals;
-      if (status == AJ_ELEAVES)
+      if (status == AJ_ELEAVES || status == AJ_EUNSTABLE)
         {
-          /* Left the joint's range: only the cost of finding out. */
-          for (size_t k = 0; k < m->nmetrics; k++)
-            out[k] = m->metrics[k] == AJ_METRIC_PERIODS || m->metrics[k] == AJ_METRIC_EVALS
-                     ? v[m->metrics[k]] : NAN;
-          return status;
-        }
-      if (status == AJ_EUNSTABLE)
-        {
-          /* Not the attractor: only the multiplier is reported. */
-          for (size_t k = 0; k < m->nmetrics; k++)
-            out[k] = m->metrics[k] == AJ_METRIC_FLOQUET ? st->floquet_max : NAN;
+          no_orbit (m, v, status, out);
           return status;
         }
       steady_metrics (st, v);

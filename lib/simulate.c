@@ -1021,9 +1021,10 @@ variational_jac (double t, const double z[], double *dfdz, double dfdt[], void *
   return GSL_SUCCESS;
 }
 
-int
-aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM],
-                    double yT[AJ_DIM], double m[4], double *lo, double *hi)
+/* The current engine's variational driver (and, with state events, its
+   one-step stepper), made on first use. */
+static int
+var_engine (aj_sim *s, double period)
 {
   if (s->e->var_driver == NULL)
     {
@@ -1040,8 +1041,35 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
           || gsl_odeiv2_step_set_driver (s->e->var_aux, s->e->var_driver) != GSL_SUCCESS)
         AJ_FAIL (GSL_ENOMEM);
     }
+  return AJ_OK;
+}
+
+/* The monodromy's jump at an event from branch BEFORE to AFTER, in the
+   variational state Z.  Entering a stop switches its damper on: the
+   vector field jumps by (0, -c_s omega / J) across theta = lo or hi, and
+   the monodromy by the saltation matrix I + (f+ - f-) n^T / (n^T f-) =
+   [1 0; -c_s/J 1] (n = (1, 0), n^T f- = omega).  Leaving it, and the
+   other events, are continuous. */
+static void
+saltation (const aj_sim *s, unsigned before, unsigned after, double z[6])
+{
+  unsigned stops = 1u << AJ__EVENT_LO | 1u << AJ__EVENT_HI;
+  if (after & stops & ~before)
+    {
+      double r = aj__stop_c (&s->p) / s->p.inertia;
+      z[4] -= r * z[2], z[5] -= r * z[3];
+    }
+}
+
+int
+aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM],
+                    double yT[AJ_DIM], double m[4], double *lo, double *hi)
+{
+  int status = var_engine (s, period);
+  if (status)
+    return status;
   gsl_odeiv2_driver *d = s->e->var_driver;
-  int status = gsl_odeiv2_driver_reset (d);
+  status = gsl_odeiv2_driver_reset (d);
   if (status)
     AJ_FAIL (status);
   double z[6] = { y0[0] - s->offset, y0[1], 1, 0, 0, 1 };
@@ -1067,17 +1095,7 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
             {
               gsl_odeiv2_step_reset (d->s);
               gsl_odeiv2_evolve_reset (d->e);
-              /* Entering a stop switches its damper on: the vector field
-                 jumps by (0, -c_s omega / J) across theta = lo or hi, and
-                 the monodromy by the saltation matrix I + (f+ - f-) n^T /
-                 (n^T f-) = [1 0; -c_s/J 1] (n = (1, 0), n^T f- = omega).
-                 Leaving it, and the other events, are continuous. */
-              unsigned stops = 1u << AJ__EVENT_LO | 1u << AJ__EVENT_HI;
-              if (branch & stops & ~before)
-                {
-                  double r = aj__stop_c (&s->p) / s->p.inertia;
-                  z[4] -= r * z[2], z[5] -= r * z[3];
-                }
+              saltation (s, before, branch, z);
             }
         }
       if (z[0] < s->range_lo || z[0] > s->range_hi)
