@@ -96,6 +96,59 @@ point_for (const aj_map_spec *m, const aj_params *base)
   return aj_point_alloc (base, &m->sim, &so);
 }
 
+/* The operating point's linear summary (aj-linear's keys) into V; its
+   response at p->freq into *AT, which serves the linear metrics too. */
+static int
+summary_metrics (aj_point *pt, double v[], aj_response_point *at)
+{
+  aj_summary sm;
+  aj_step_info si;
+  int status = aj_point_summary (pt, &sm);
+  if (status || (status = aj_linear_step_info (&sm.lin, &si)))
+    return status;
+  v[AJ_METRIC_WN] = sm.lin.wn;
+  v[AJ_METRIC_ZETA] = sm.lin.zeta;
+  v[AJ_METRIC_DC_GAIN] = sm.dc_gain;
+  v[AJ_METRIC_BANDWIDTH] = sm.bandwidth;
+  v[AJ_METRIC_RESONANCE_FREQ] = sm.resonance_freq;
+  v[AJ_METRIC_RESONANCE_PEAK] = sm.resonance_peak;
+  v[AJ_METRIC_OVERSHOOT] = si.overshoot;
+  v[AJ_METRIC_SETTLING_TIME] = si.settling_time;
+  *at = sm.at;
+  return AJ_OK;
+}
+
+/* The steady state's metrics into V (the linear p2p already there). */
+static void
+steady_metrics (const aj_steady *st, double v[])
+{
+  v[AJ_METRIC_P2P] = st->p2p;
+  v[AJ_METRIC_BIAS] = st->bias;
+  v[AJ_METRIC_AMP1] = st->h[1].amp;
+  v[AJ_METRIC_PHASE1] = st->h[1].phase;
+  v[AJ_METRIC_THD] = st->thd;
+  v[AJ_METRIC_EXT] = st->ext;
+  v[AJ_METRIC_FL] = st->fl;
+  /* No linear motion to compare with (no drive reaches the linear model:
+     amplitude 0, mu_j 0, gating at zero activation): undefined. */
+  v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st->p2p / v[AJ_METRIC_LIN_P2P] : NAN;
+}
+
+/* The row of a point without an orbit (STATUS): one that left the joint's
+   range reports only the cost of finding out, one not the attractor only
+   its multiplier. */
+static void
+no_orbit (const aj_map_spec *m, const double v[], int status, double out[])
+{
+  for (size_t k = 0; k < m->nmetrics; k++)
+    {
+      aj_metric mk = m->metrics[k];
+      int kept = status == AJ_ELEAVES ? mk == AJ_METRIC_PERIODS || mk == AJ_METRIC_EVALS
+                                      : mk == AJ_METRIC_FLOQUET;
+      out[k] = kept ? v[mk] : NAN;
+    }
+}
+
 static int
 eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[])
 {
@@ -110,24 +163,8 @@ eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[]
     v[k] = NAN;
   if ((need_nl || want_lin || want_summary) && (status = aj_point_set_params (pt, p)))
     return status;
-  if (want_summary)
-    {
-      /* The operating point's linear summary (aj-linear's keys); its
-         response at p->freq serves the linear metrics too. */
-      aj_summary sm;
-      aj_step_info si;
-      if ((status = aj_point_summary (pt, &sm)) || (status = aj_linear_step_info (&sm.lin, &si)))
-        return status;
-      v[AJ_METRIC_WN] = sm.lin.wn;
-      v[AJ_METRIC_ZETA] = sm.lin.zeta;
-      v[AJ_METRIC_DC_GAIN] = sm.dc_gain;
-      v[AJ_METRIC_BANDWIDTH] = sm.bandwidth;
-      v[AJ_METRIC_RESONANCE_FREQ] = sm.resonance_freq;
-      v[AJ_METRIC_RESONANCE_PEAK] = sm.resonance_peak;
-      v[AJ_METRIC_OVERSHOOT] = si.overshoot;
-      v[AJ_METRIC_SETTLING_TIME] = si.settling_time;
-      r.lin = sm.at;
-    }
+  if (want_summary && (status = summary_metrics (pt, v, &r.lin)))
+    return status;
   /* The prediction only when a metric asks for it (and the summary has
      not given it). */
   unsigned what = (want_lin && !want_summary ? AJ_POINT_LINEAR : 0) | (need_nl ? AJ_POINT_STEADY : 0);
@@ -150,31 +187,12 @@ eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[]
       v[AJ_METRIC_FLOQUET] = st->floquet_max;
       v[AJ_METRIC_PERIODS] = (double) st->periods;
       v[AJ_METRIC_EVALS] = (double) r.cost.rhs_evals;
-      if (status == AJ_ELEAVES)
+      if (status == AJ_ELEAVES || status == AJ_EUNSTABLE)
         {
-          /* Left the joint's range: only the cost of finding out. */
-          for (size_t k = 0; k < m->nmetrics; k++)
-            out[k] = m->metrics[k] == AJ_METRIC_PERIODS || m->metrics[k] == AJ_METRIC_EVALS
-                     ? v[m->metrics[k]] : NAN;
+          no_orbit (m, v, status, out);
           return status;
         }
-      if (status == AJ_EUNSTABLE)
-        {
-          /* Not the attractor: only the multiplier is reported. */
-          for (size_t k = 0; k < m->nmetrics; k++)
-            out[k] = m->metrics[k] == AJ_METRIC_FLOQUET ? st->floquet_max : NAN;
-          return status;
-        }
-      v[AJ_METRIC_P2P] = st->p2p;
-      v[AJ_METRIC_BIAS] = st->bias;
-      v[AJ_METRIC_AMP1] = st->h[1].amp;
-      v[AJ_METRIC_PHASE1] = st->h[1].phase;
-      v[AJ_METRIC_THD] = st->thd;
-      v[AJ_METRIC_EXT] = st->ext;
-      v[AJ_METRIC_FL] = st->fl;
-      /* No linear motion to compare with (no drive reaches the linear
-         model: amplitude 0, mu_j 0, gating at zero activation): undefined. */
-      v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st->p2p / v[AJ_METRIC_LIN_P2P] : NAN;
+      steady_metrics (st, v);
     }
   if (wants (m, AJ_METRIC_RELAX, AJ_METRIC_RELAX))
     {
@@ -225,6 +243,60 @@ aj_map_rows (const aj_map_spec *m)
   return m->row_count && m->row_count < n ? m->row_count : n;
 }
 
+/* The threads for NPOINTS points. */
+static int
+thread_count (const aj_map_spec *m, size_t npoints)
+{
+  int threads = m->threads;
+#ifdef _OPENMP
+  if (threads <= 0)
+    threads = omp_get_max_threads ();
+#else
+  threads = 1;
+#endif
+  /* One cap for both (OMP_NUM_THREADS can ask for more threads than the
+     runtime can start: 100000 crashed it), and no thread without a point. */
+  if (threads > AJ_MAP_THREADS_MAX)
+    threads = AJ_MAP_THREADS_MAX;
+  if ((size_t) threads > npoints)
+    threads = (int) npoints;
+  return threads;
+}
+
+/* One thread's share: points from the window WIN until it is empty or
+   stopped, each evaluated on the thread's own workspace into its row's
+   slot (of SLOTS). */
+static void
+work (const aj_map_spec *m, const aj_params *base, grid *g, aj__window *win, size_t slots)
+{
+  aj_point *pt = point_for (m, base);
+  int ws_status = pt == NULL ? GSL_ENOMEM : AJ_OK;
+  size_t row, ix;
+  if (ws_status)
+    aj__window_stop (win, ws_status);
+  while (!ws_status && aj__window_take (win, &row, &ix))
+    {
+      size_t slot = (row % slots) * g->nx + ix;
+      aj_params p;
+      int st = aj_map_params (m, base, ix, g->first + row * g->step, &p);
+      double *out = g->values + slot * m->nmetrics;
+      if (!st)
+        st = eval_point (pt, m, &p, out);
+      /* An interrupted point is no result: the run stops before its row. */
+      if (st == AJ_EINTERRUPTED)
+        {
+          aj__window_stop (win, st);
+          break;
+        }
+      if (st && st != AJ_EUNSTABLE && st != AJ_ELEAVES)
+        for (size_t k = 0; k < m->nmetrics; k++)
+          out[k] = NAN;
+      g->status[slot] = st;
+      aj__window_done (win, row);
+    }
+  aj_point_free (pt);
+}
+
 int
 aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void *data)
 {
@@ -257,48 +329,8 @@ aj_map_run (const aj_map_spec *m, const aj_params *base, aj_map_row_fn fn, void 
   for (size_t ix = 0; ix < g.nx; ix++)
     g.xs[ix] = aj_axis_value (&m->x, ix);
 
-  int threads = m->threads;
-#ifdef _OPENMP
-  if (threads <= 0)
-    threads = omp_get_max_threads ();
-#else
-  threads = 1;
-#endif
-  /* One cap for both (OMP_NUM_THREADS can ask for more threads than the
-     runtime can start: 100000 crashed it), and no thread without a point. */
-  if (threads > AJ_MAP_THREADS_MAX)
-    threads = AJ_MAP_THREADS_MAX;
-  if ((size_t) threads > nrows * g.nx)
-    threads = (int) (nrows * g.nx);
-#pragma omp parallel num_threads (threads)
-  {
-    aj_point *pt = point_for (m, base);
-    int ws_status = pt == NULL ? GSL_ENOMEM : AJ_OK;
-    size_t row, ix;
-    if (ws_status)
-      aj__window_stop (&win, ws_status);
-    while (!ws_status && aj__window_take (&win, &row, &ix))
-      {
-        size_t slot = (row % slots) * g.nx + ix;
-        aj_params p;
-        int st = aj_map_params (m, base, ix, g.first + row * g.step, &p);
-        double *out = g.values + slot * m->nmetrics;
-        if (!st)
-          st = eval_point (pt, m, &p, out);
-        /* An interrupted point is no result: the run stops before its row. */
-        if (st == AJ_EINTERRUPTED)
-          {
-            aj__window_stop (&win, st);
-            break;
-          }
-        if (st && st != AJ_EUNSTABLE && st != AJ_ELEAVES)
-          for (size_t k = 0; k < m->nmetrics; k++)
-            out[k] = NAN;
-        g.status[slot] = st;
-        aj__window_done (&win, row);
-      }
-    aj_point_free (pt);
-  }
+#pragma omp parallel num_threads (thread_count (m, nrows * g.nx))
+  work (m, base, &g, &win, slots);
   status = aj__window_status (&win);
   aj__window_free (&win);
   free (g.values), free (g.xs), free (g.status);

@@ -1,8 +1,10 @@
 /* simulate.c: the aj_sim workspace around a GSL odeiv2 driver: free steps
    (never shrunk to an output grid), dense output by quintic Hermite
    interpolation (cubic from the states for implicit steppers), exact
-   evaluation inside a step, caps on steps and time, and the automatic
-   choice between an explicit and an implicit stepper. */
+   evaluation inside a step, event location (the model's state events
+   inside the stepper, an observer's events inside a step), caps on steps
+   and time, and the automatic choice between an explicit and an implicit
+   stepper. */
 #include <config.h>
 #include <float.h>
 #include <math.h>
@@ -207,6 +209,19 @@ next_kink (const aj_sim *s, double t)
   return best;
 }
 
+/* The cubic Hermite in theta through the states (theta, omega) Y0 and Y1
+   a step H apart, at the fraction X of the step: theta and its
+   derivative there. */
+static void
+cubic (double h, double x, const double y0[], const double y1[], double y[AJ_DIM])
+{
+  double x2 = x * x, x3 = x2 * x;
+  double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
+  double d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d11 = 3 * x2 - 2 * x;
+  y[0] = h00 * y0[0] + h01 * y1[0] + h * (h10 * y0[1] + h11 * y1[1]);
+  y[1] = d00 * (y0[0] - y1[0]) / h + d10 * y0[1] + d11 * y1[1];
+}
+
 /* ------------------------------------------------------- state events */
 
 /* The model's branch at Z (integration coordinates, z[0] = theta - offset;
@@ -235,64 +250,121 @@ single_step (gsl_odeiv2_step *aux, const gsl_odeiv2_system *sys, double t0,
   return status;
 }
 
-/* The event between (t0, z0), on branch BR0, and (*tb, zb), on another:
-   regula falsi with the Illinois weights on the event function whose bit
-   changed first in the list, bisection where it gives no point inside,
-   on states each one step from t0 (so that all of them lie on one
-   integration of the smooth branch BR0), until the bracket is a few ulps
-   wide.  On return (*ta, za) is on BR0, (*tb, zb) is past the event, on
-   branch *BRB. */
+/* ------------------------------------------------------- event location */
+
+/* An evaluation inside a bracket at T: in *PAST whether T lies past the
+   event (the side of the bracket's end) rather than before it, and into
+   *GA, *GB the event function at the bracket's ends once T has replaced
+   one of them (what the regula falsi interpolates). */
+typedef int (*bracket_fn) (double t, void *data, int *past, double *ga, double *gb);
+
+/* Shrink the bracket [*A, *B] about an event, GA and GB the event function
+   at its ends: regula falsi with the Illinois weights, bisection where it
+   gives no point inside, until the bracket is TOL wide (200 evaluations at
+   the most).  A point F cannot evaluate is bisected instead, and at the
+   third failure the bracket found so far is kept. */
+static void
+bracket (double *a, double *b, double ga, double gb, double tol, bracket_fn f, void *data)
+{
+  double wa = 1, wb = 1;
+  int last = 0, failures = 0;   /* which end moved last: -1 a, +1 b */
+  for (int it = 0; it < 200 && *b - *a > tol; it++)
+    {
+      double fa = wa * ga, fb = wb * gb, tm = NAN;
+      int past;
+      if (fa != fb)
+        tm = *a + (*b - *a) * fa / (fa - fb);
+      if (!(tm > *a && tm < *b))
+        tm = 0.5 * (*a + *b);
+      if (f (tm, data, &past, &ga, &gb) != GSL_SUCCESS)
+        {
+          if (++failures == 3)
+            break;
+          tm = 0.5 * (*a + *b);
+          if (f (tm, data, &past, &ga, &gb) != GSL_SUCCESS)
+            continue;
+        }
+      if (!past)
+        {
+          *a = tm;
+          wa = 1, wb = last < 0 ? wb / 2 : 1, last = -1;
+        }
+      else
+        {
+          *b = tm;
+          wb = 1, wa = last > 0 ? wa / 2 : 1, last = 1;
+        }
+    }
+}
+
+/* A state event inside a step from (t0, z0) of SYS, the states each one
+   step of AUX from t0 (so that all of them lie on one integration of the
+   smooth branch BR0).  The event function interpolated is that of the
+   first event in the list whose bit differs between BR0 and the branch BB
+   at the bracket's end. */
+typedef struct
+{
+  aj_sim *s;
+  gsl_odeiv2_step *aux;
+  const gsl_odeiv2_system *sys;
+  double t0, dz0[6];
+  const double *z0;
+  unsigned br0, bb;
+  double *za, *zb;              /* the states at the bracket's ends */
+  double ga[AJ__NEVENTS], gb[AJ__NEVENTS];   /* and their event functions */
+} state_event;
+
+/* The interpolated event function at the bracket's ends. */
+static void
+state_event_values (const state_event *ev, double *ga, double *gb)
+{
+  unsigned diff = ev->br0 ^ ev->bb;
+  int k = 0;
+  while (k < AJ__NEVENTS - 1 && !(diff >> k & 1))
+    k++;
+  *ga = ev->ga[k], *gb = ev->gb[k];
+}
+
+static int
+state_event_at (double t, void *data, int *past, double *ga, double *gb)
+{
+  state_event *ev = data;
+  double zm[6], gm[AJ__NEVENTS];
+  int status = single_step (ev->aux, ev->sys, ev->t0, ev->z0, ev->dz0, t, zm);
+  if (status != GSL_SUCCESS)
+    return status;
+  unsigned bm = branch_at (ev->s, t, zm, gm);
+  *past = bm != ev->br0;
+  if (*past)
+    ev->bb = bm;
+  memcpy (*past ? ev->zb : ev->za, zm, ev->sys->dimension * sizeof *zm);
+  memcpy (*past ? ev->gb : ev->ga, gm, sizeof gm);
+  state_event_values (ev, ga, gb);
+  return GSL_SUCCESS;
+}
+
+/* The event between (t0, z0), on branch BR0, and (*tb, zb), on another,
+   located by bracket () on states each one step from t0, until the
+   bracket is a few ulps wide.  On return (*ta, za) is on BR0, (*tb, zb)
+   is past the event, on branch *BRB. */
 static int
 locate_event (aj_sim *s, gsl_odeiv2_step *aux, const gsl_odeiv2_system *sys, double t0,
               const double z0[], unsigned br0, double *ta, double za[], double *tb,
               double zb[], unsigned *brb)
 {
-  size_t dim = sys->dimension;
-  double dz0[6], ga[AJ__NEVENTS], gb[AJ__NEVENTS], gm[AJ__NEVENTS], zm[6];
-  int status = sys->function (t0, z0, dz0, sys->params);
+  state_event ev = { .s = s, .aux = aux, .sys = sys, .t0 = t0, .z0 = z0, .br0 = br0,
+                      .za = za, .zb = zb };
+  int status = sys->function (t0, z0, ev.dz0, sys->params);
   if (status != GSL_SUCCESS)
     return status;
-  double a = t0, b = *tb, wa = 1, wb = 1;
-  int last = 0, failures = 0;   /* which end moved last: -1 a, +1 b */
-  memcpy (za, z0, dim * sizeof *za);
-  branch_at (s, a, za, ga);
-  unsigned bb = branch_at (s, b, zb, gb);
-  double tol = 8 * DBL_EPSILON * (fabs (t0) + (b - t0));
-  for (int it = 0; it < 200 && b - a > tol; it++)
-    {
-      unsigned diff = br0 ^ bb;
-      int k = 0;
-      while (k < AJ__NEVENTS - 1 && !(diff >> k & 1))
-        k++;
-      double fa = wa * ga[k], fb = wb * gb[k], tm = NAN;
-      if (fa != fb)
-        tm = a + (b - a) * fa / (fa - fb);
-      if (!(tm > a && tm < b))
-        tm = 0.5 * (a + b);
-      /* A state the single step cannot give (bsimp may refuse a step it
-         would take in parts): bisect instead, and at the third failure
-         keep the bracket found so far. */
-      if (single_step (aux, sys, t0, z0, dz0, tm, zm) != GSL_SUCCESS)
-        {
-          if (++failures == 3)
-            break;
-          tm = 0.5 * (a + b);
-          if (single_step (aux, sys, t0, z0, dz0, tm, zm) != GSL_SUCCESS)
-            continue;
-        }
-      unsigned bm = branch_at (s, tm, zm, gm);
-      if (bm == br0)
-        {
-          a = tm, memcpy (za, zm, dim * sizeof *za), memcpy (ga, gm, sizeof ga);
-          wa = 1, wb = last < 0 ? wb / 2 : 1, last = -1;
-        }
-      else
-        {
-          b = tm, bb = bm, memcpy (zb, zm, dim * sizeof *zb), memcpy (gb, gm, sizeof gb);
-          wb = 1, wa = last > 0 ? wa / 2 : 1, last = 1;
-        }
-    }
-  *ta = a, *tb = b, *brb = bb;
+  memcpy (za, z0, sys->dimension * sizeof *za);
+  branch_at (s, t0, za, ev.ga);
+  ev.bb = branch_at (s, *tb, zb, ev.gb);
+  double ga, gb;
+  state_event_values (&ev, &ga, &gb);
+  *ta = t0;
+  bracket (ta, tb, ga, gb, 8 * DBL_EPSILON * (fabs (t0) + (*tb - t0)), state_event_at, &ev);
+  *brb = ev.bb;
   return GSL_SUCCESS;
 }
 
@@ -316,11 +388,8 @@ step_events (aj_sim *s, gsl_odeiv2_step *aux, const gsl_odeiv2_system *sys, doub
       int found = 0;
       for (int j = 1; j <= 3 && !found; j++)
         {
-          double x = j / 4.0, x2 = x * x, x3 = x2 * x, yp[AJ_DIM];
-          yp[0] = (2 * x3 - 3 * x2 + 1) * z0[0] + (3 * x2 - 2 * x3) * z[0]
-                  + h * ((x3 - 2 * x2 + x) * z0[1] + (x3 - x2) * z[1]);
-          yp[1] = 6 * (x2 - x) * (z0[0] - z[0]) / h + (3 * x2 - 4 * x + 1) * z0[1]
-                  + (3 * x2 - 2 * x) * z[1];
+          double x = j / 4.0, yp[AJ_DIM];
+          cubic (h, x, z0, z, yp);
           double tp = t0 + x * h;
           if (branch_at (s, tp, yp, NULL) == br0)
             continue;
@@ -589,11 +658,7 @@ state_hermite (const aj_sim_segment *seg, double t, double y[AJ_DIM])
       y[0] = seg->y0[0], y[1] = seg->y0[1];
       return;
     }
-  double x = (t - seg->t0) / h, x2 = x * x, x3 = x2 * x;
-  double h00 = 2 * x3 - 3 * x2 + 1, h10 = x3 - 2 * x2 + x, h01 = -2 * x3 + 3 * x2, h11 = x3 - x2;
-  double d00 = 6 * x2 - 6 * x, d10 = 3 * x2 - 4 * x + 1, d11 = 3 * x2 - 2 * x;
-  y[0] = h00 * seg->y0[0] + h01 * seg->y1[0] + h * (h10 * seg->y0[1] + h11 * seg->y1[1]);
-  y[1] = d00 * (seg->y0[0] - seg->y1[0]) / h + d10 * seg->y0[1] + d11 * seg->y1[1];
+  cubic (h, (t - seg->t0) / h, seg->y0, seg->y1, y);
 }
 
 int
@@ -625,6 +690,146 @@ aj_sim_segment_exact (aj_sim *s, const aj_sim_segment *seg, double t, double y[A
   return AJ_OK;
 }
 
+/* An event function inside a step for bracket (): its values at the
+   bracket's ends, and the sign at the start (the side before the zero). */
+typedef struct
+{
+  aj_sim *s;
+  const aj_sim_segment *seg;
+  aj__sim_event_fn g;
+  void *data;
+  int positive;                 /* g > 0 before the zero */
+  double ga, gb;
+} step_event;
+
+static int
+step_event_at (double t, void *data, int *past, double *ga, double *gb)
+{
+  step_event *ev = data;
+  double y[AJ_DIM], g;
+  int status = aj__sim_value (ev->s, ev->seg, t, y);
+  if (status == AJ_OK)
+    status = ev->g (ev->s, t, y, ev->data, &g, NULL);
+  if (status != AJ_OK)
+    return status;
+  *past = (g > 0) != ev->positive;
+  *(*past ? &ev->gb : &ev->ga) = g;
+  *ga = ev->ga, *gb = ev->gb;
+  return AJ_OK;
+}
+
+/* The zero of G in [ta, tb] inside SEG, GA and GB its values there: the
+   bracket on aj__sim_value to a few ulps, then at most three Newton steps
+   on exact states, each kept only if |g| falls.  An error delta in the
+   time moves a state by its second derivative times delta^2 / 2, and at a
+   sharp turn (a bounce off a muscle's limit, theta'' of order 1e5) the
+   interpolant's delta is not small enough for that. */
+static int
+step_zero (aj_sim *s, const aj_sim_segment *seg, aj__sim_event_fn g, void *data, double ta,
+           double tb, double ga, double gb, double *t, double y[AJ_DIM])
+{
+  step_event ev = { s, seg, g, data, ga > 0, ga, gb };
+  bracket (&ta, &tb, ga, gb, 4 * DBL_EPSILON * fmax (fabs (ta), fabs (tb)), step_event_at, &ev);
+  *t = 0.5 * (ta + tb);
+  int status = aj_sim_segment_exact (s, seg, *t, y);
+  for (int i = 0; i < 3 && status == AJ_OK; i++)
+    {
+      double gt, dg, gn, yn[AJ_DIM];
+      if ((status = g (s, *t, y, data, &gt, &dg)))
+        return status;
+      double next = *t - gt / dg;
+      if (!(next > seg->t0 && next < seg->t1) || fabs (next - *t) <= 4 * DBL_EPSILON * fabs (*t))
+        break;
+      if ((status = aj_sim_segment_exact (s, seg, next, yn))
+          || (status = g (s, next, yn, data, &gn, NULL)))
+        return status;
+      if (fabs (gn) >= fabs (gt))
+        break;          /* no better: keep what the bracket found */
+      *t = next, y[0] = yn[0], y[1] = yn[1];
+    }
+  return status;
+}
+
+int
+aj__sim_locate (aj_sim *s, const aj_sim_segment *seg, aj__sim_event_fn g, int dir,
+                aj__sim_zero_fn zero, void *data)
+{
+  enum { PROBES = 5 };
+  double tp[PROBES], gp[PROBES];
+  for (int i = 0; i < PROBES; i++)
+    {
+      double y[AJ_DIM];
+      int status = AJ_OK;
+      tp[i] = seg->t0 + (seg->t1 - seg->t0) * i / (PROBES - 1);
+      if (i > 0 && i < PROBES - 1)
+        status = aj__sim_value (s, seg, tp[i], y);
+      if (status == AJ_OK)
+        status = g (s, tp[i], i == 0 ? seg->y0 : i == PROBES - 1 ? seg->y1 : y, data, &gp[i], NULL);
+      if (status != AJ_OK)
+        return status;
+    }
+  for (int i = 0; i + 1 < PROBES; i++)
+    {
+      int down = gp[i] > 0 && gp[i + 1] <= 0, up = gp[i] < 0 && gp[i + 1] >= 0;
+      if (!((down && dir <= 0) || (up && dir >= 0)))
+        continue;
+      double t, y[AJ_DIM];
+      int status = step_zero (s, seg, g, data, tp[i], tp[i + 1], gp[i], gp[i + 1], &t, y);
+      if (status == AJ_OK)
+        status = zero (t, y, down ? -1 : 1, data);
+      if (status != AJ_OK)
+        return status;
+    }
+  return AJ_OK;
+}
+
+/* One step of driver D over SYS from (*t, z) toward TARGET, within the
+   caps on steps and interruption. */
+static int
+evolve (aj_sim *s, gsl_odeiv2_driver *d, const gsl_odeiv2_system *sys, double *t,
+        double target, double *h, double z[])
+{
+  if (s->stats.steps >= s->o.max_steps)
+    AJ_FAIL (GSL_EMAXITER);
+  if (s->o.cancel && *s->o.cancel)
+    AJ_FAIL (AJ_EINTERRUPTED);
+  int status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, sys, t, target, h, z);
+  if (status != GSL_SUCCESS)
+    AJ_FAIL (status);
+  if (!(isfinite (z[0]) && isfinite (z[1])))
+    AJ_FAIL (GSL_EBADFUNC);
+  s->stats.steps++;
+  return AJ_OK;
+}
+
+/* The end of the step just taken, for an observer: y' and y'' there (into
+   s->dy, s->ddy) and SEG's end.  A step that LANDED just past an event
+   ends its segment with the old branch's derivatives, taken just before
+   it, at (t_before, y_before). */
+static int
+end_segment (aj_sim *s, int landed, double t_before, const double y_before[],
+             aj_sim_segment *seg)
+{
+  gsl_odeiv2_driver *d = s->e->driver;
+  /* A one-step stepper that evaluated f at the step's end already has y'
+     there (the multistep ones' dydt_out is their own). */
+  int known = d->s->type->gives_exact_dydt_out && s->e->kind != AJ_STEPPER_MSADAMS
+              && s->e->kind != AJ_STEPPER_MSBDF && !landed;
+  if (known)
+    memcpy (s->dy, d->e->dydt_out, sizeof s->dy);
+  int status = derivatives (s, s->t, s->y, s->dy, s->ddy, known);
+  if (status != GSL_SUCCESS)
+    AJ_FAIL (status);
+  s->have_derivs = 1;
+  seg->t1 = s->t;
+  aj_sim_state (s, seg->y1);
+  memcpy (seg->dy1, s->dy, sizeof seg->dy1);
+  memcpy (seg->ddy1, s->ddy, sizeof seg->ddy1);
+  if (landed && (status = derivatives (s, t_before, y_before, seg->dy1, seg->ddy1, 0)))
+    AJ_FAIL (status);
+  return AJ_OK;
+}
+
 static int
 run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
 {
@@ -647,10 +852,6 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
     }
   while (s->t < t_end)
     {
-      if (s->stats.steps >= s->o.max_steps)
-        AJ_FAIL (GSL_EMAXITER);
-      if (s->o.cancel && *s->o.cancel)
-        AJ_FAIL (AJ_EINTERRUPTED);
       aj_sim_segment seg;
       if (obs != NULL)
         {
@@ -661,14 +862,10 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
         }
       if (s->h > hmax)
         s->h = hmax;
-      double target = fmin (t_end, kink), t_prev = s->t, y_prev[AJ_DIM] = { s->y[0], s->y[1] };
-      int status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->sys, &s->t, target,
-                                            &s->h, s->y);
-      if (status != GSL_SUCCESS)
-        AJ_FAIL (status);
-      if (!(isfinite (s->y[0]) && isfinite (s->y[1])))
-        AJ_FAIL (GSL_EBADFUNC);
-      s->stats.steps++;
+      double t_prev = s->t, y_prev[AJ_DIM] = { s->y[0], s->y[1] };
+      int status = evolve (s, d, &s->sys, &s->t, fmin (t_end, kink), &s->h, s->y);
+      if (status)
+        return status;
       /* A step that crossed a state event ends just past it instead: the
          stepper restarts there on the new branch. */
       int landed = 0;
@@ -691,23 +888,8 @@ run (aj_sim *s, double t_end, aj_sim_observer obs, void *data, int capped)
         AJ_FAIL (AJ_ELEAVES);   /* the state stays valid to run on from */
       if (obs != NULL)
         {
-          /* A one-step stepper that evaluated f at the step's end already
-             has y' there (the multistep ones' dydt_out is their own). */
-          int known = d->s->type->gives_exact_dydt_out && s->e->kind != AJ_STEPPER_MSADAMS
-                      && s->e->kind != AJ_STEPPER_MSBDF && !landed;
-          if (known)
-            memcpy (s->dy, d->e->dydt_out, sizeof s->dy);
-          if ((status = derivatives (s, s->t, s->y, s->dy, s->ddy, known)) != GSL_SUCCESS)
-            AJ_FAIL (status);
-          s->have_derivs = 1;
-          seg.t1 = s->t;
-          aj_sim_state (s, seg.y1);
-          memcpy (seg.dy1, s->dy, sizeof seg.dy1);
-          memcpy (seg.ddy1, s->ddy, sizeof seg.ddy1);
-          /* The segment's own branch ends at the event: its derivatives
-             there are the old branch's, taken just before it. */
-          if (landed && (status = derivatives (s, t_before, y_before, seg.dy1, seg.ddy1, 0)))
-            AJ_FAIL (status);
+          if ((status = end_segment (s, landed, t_before, y_before, &seg)))
+            return status;
           if ((status = obs (s, &seg, data)) != 0)
             return status;
         }
@@ -839,9 +1021,10 @@ variational_jac (double t, const double z[], double *dfdz, double dfdt[], void *
   return GSL_SUCCESS;
 }
 
-int
-aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM],
-                    double yT[AJ_DIM], double m[4], double *lo, double *hi)
+/* The current engine's variational driver (and, with state events, its
+   one-step stepper), made on first use. */
+static int
+var_engine (aj_sim *s, double period)
 {
   if (s->e->var_driver == NULL)
     {
@@ -858,8 +1041,35 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
           || gsl_odeiv2_step_set_driver (s->e->var_aux, s->e->var_driver) != GSL_SUCCESS)
         AJ_FAIL (GSL_ENOMEM);
     }
+  return AJ_OK;
+}
+
+/* The monodromy's jump at an event from branch BEFORE to AFTER, in the
+   variational state Z.  Entering a stop switches its damper on: the
+   vector field jumps by (0, -c_s omega / J) across theta = lo or hi, and
+   the monodromy by the saltation matrix I + (f+ - f-) n^T / (n^T f-) =
+   [1 0; -c_s/J 1] (n = (1, 0), n^T f- = omega).  Leaving it, and the
+   other events, are continuous. */
+static void
+saltation (const aj_sim *s, unsigned before, unsigned after, double z[6])
+{
+  unsigned stops = 1u << AJ__EVENT_LO | 1u << AJ__EVENT_HI;
+  if (after & stops & ~before)
+    {
+      double r = aj__stop_c (&s->p) / s->p.inertia;
+      z[4] -= r * z[2], z[5] -= r * z[3];
+    }
+}
+
+int
+aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM],
+                    double yT[AJ_DIM], double m[4], double *lo, double *hi)
+{
+  int status = var_engine (s, period);
+  if (status)
+    return status;
   gsl_odeiv2_driver *d = s->e->var_driver;
-  int status = gsl_odeiv2_driver_reset (d);
+  status = gsl_odeiv2_driver_reset (d);
   if (status)
     AJ_FAIL (status);
   double z[6] = { y0[0] - s->offset, y0[1], 1, 0, 0, 1 };
@@ -869,18 +1079,10 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
   *lo = *hi = y0[0];
   while (t < t_end)
     {
-      if (s->stats.steps >= s->o.max_steps)
-        AJ_FAIL (GSL_EMAXITER);
-      if (s->o.cancel && *s->o.cancel)
-        AJ_FAIL (AJ_EINTERRUPTED);
       double t_prev = t, z_prev[6];
       memcpy (z_prev, z, sizeof z_prev);
-      status = gsl_odeiv2_evolve_apply (d->e, d->c, d->s, &s->var, &t, fmin (t_end, kink), &h, z);
-      if (status != GSL_SUCCESS)
-        AJ_FAIL (status);
-      if (!(isfinite (z[0]) && isfinite (z[1])))
-        AJ_FAIL (GSL_EBADFUNC);
-      s->stats.steps++;
+      if ((status = evolve (s, d, &s->var, &t, fmin (t_end, kink), &h, z)))
+        return status;
       if (s->events)
         {
           double t_before, z_before[6];
@@ -893,17 +1095,7 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
             {
               gsl_odeiv2_step_reset (d->s);
               gsl_odeiv2_evolve_reset (d->e);
-              /* Entering a stop switches its damper on: the vector field
-                 jumps by (0, -c_s omega / J) across theta = lo or hi, and
-                 the monodromy by the saltation matrix I + (f+ - f-) n^T /
-                 (n^T f-) = [1 0; -c_s/J 1] (n = (1, 0), n^T f- = omega).
-                 Leaving it, and the other events, are continuous. */
-              unsigned stops = 1u << AJ__EVENT_LO | 1u << AJ__EVENT_HI;
-              if (branch & stops & ~before)
-                {
-                  double r = aj__stop_c (&s->p) / s->p.inertia;
-                  z[4] -= r * z[2], z[5] -= r * z[3];
-                }
+              saltation (s, before, branch, z);
             }
         }
       if (z[0] < s->range_lo || z[0] > s->range_hi)
