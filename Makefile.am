@@ -131,6 +131,8 @@ shell_tests += tests/cli-identity.sh tests/cli-params.sh
 shell_tests += tests/cli-physical.sh
 # the joint's range for steady states (--spin-limit)
 shell_tests += tests/cli-spin.sh
+# the AUTO-07p peer check of the frequency response (skipped without AUTO)
+shell_tests += tests/peer-auto.sh
 TESTS = $(lib_tests) $(shell_tests)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -162,7 +164,9 @@ dist_noinst_SCRIPTS = bench/run.sh
 check_PROGRAMS += bench/hb-cost
 bench_hb_cost_SOURCES = bench/hb-cost.c
 bench_hb_cost_LDADD = lib/libasymjoint.la $(GSL_LIBS) -lm
-EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md $(EXTRA_DIST_FUZZ) doc
+EXTRA_DIST = $(shell_tests) tests/lib.sh quickstart README.md $(EXTRA_DIST_FUZZ) doc \
+	examples/peer/auto/joint.c examples/peer/auto/joint-ode.c examples/peer/auto/c.joint \
+	examples/peer/auto/run.py
 
 # The installed library, headers and pkg-config file, used as a user would.
 installcheck-local:

@@ -37,6 +37,14 @@ AUTO_DIR = os.environ.get("AUTO_DIR", "/usr/lib/auto-07p")
 DEG = 180 / math.pi
 # AUTO's point types for boundary value problems (IPS = 2)
 TYPES = {5: "LP", 6: "BP", 7: "PD", 8: "NS"}
+# Near f = 1 the unstable large-amplitude orbits approach theta = 0 or 180
+# deg, where the moment arms vanish; their Floquet multipliers reach 1e14
+# and overflow (AUTO prints 1.79769+308, FLOWKM warns), and AUTO's BP and
+# stability tests there are not resolved (whether such a BP is found
+# changes with NTST and EPSS).  An event at a point whose largest
+# multiplier exceeds HUGE_MULT is listed apart, and no branch is switched
+# at it.
+HUGE_MULT = 1e100
 
 
 def atof(v):
@@ -66,6 +74,7 @@ def read_b(path):
             pt, ty = int(w[1]), int(w[2])
             vals = [atof(v) for v in w[4:]]
             par = dict(zip(names, vals))
+            par["LAB"] = int(w[3])
             rows.append((pt, ty, par))
     return rows
 
@@ -86,6 +95,22 @@ def read_d_floquet(path):
                     mult[pt] = 0.0
                 mult[pt] = max(mult.get(pt, 0.0), atof(w[-1]))
     return mult
+
+
+def phase0_state(sol):
+    """theta_deg, omega_deg of an AUTO periodic solution where the drive's
+    phase is 0, (X, Y) = (-1, 0) with Y rising: where joint-ode starts, so
+    that 'joint-ode orbit F ... THETA OMEGA' starts on this orbit.  Linear
+    interpolation between AUTO's stored points (a start, not a result)."""
+    t, c = sol.indepvararray, sol.coordarray
+    for j in range(len(t) - 1):
+        y0, y1 = c[3][j], c[3][j + 1]
+        if y0 <= 0 < y1 and c[2][j] < 0:
+            a = y0 / (y0 - y1)
+            x = c[0][j] + a * (c[0][j + 1] - c[0][j])
+            om = c[1][j] + a * (c[1][j + 1] - c[1][j])
+            return 90 + x * DEG, om * DEG
+    return float("nan"), float("nan")
 
 
 def in_range(f):
@@ -166,7 +191,9 @@ def main():
     runs.append(("upper", r, "from the orbit at f = 41 (joint from rest), f decreasing", None))
     # branch switching at every BP of those two, both directions
     for name, r, _, _ in list(runs):
-        bps = [bp for bp in r("BP") if in_range(bp["PAR(1)"])]
+        mult = read_d_floquet("d." + name)
+        bps = [bp for bp in r("BP") if in_range(bp["PAR(1)"])
+               and mult.get(abs(bp["PT"]), 0.0) <= HUGE_MULT]
         for k, bp in enumerate(bps):
             for sign, tag in ((1, "+"), (-1, "-")):
                 bname = "%s-bp%d%s" % (name, k + 1, tag)
@@ -177,8 +204,9 @@ def main():
     if check_start:
         check = cont("check", dat="start-check", PAR={1: 15.0, 2: 1.0, 11: 1 / 15.0}, DS=0.01)
 
-    events, dropped, lines, segments = [], [], [], []
-    for name, _, desc, bp_f in runs:
+    events, dropped, unresolved, lines, segments = [], [], [], [], []
+    for name, result, desc, bp_f in runs:
+        mult = read_d_floquet("d." + name)
         rows = [row for row in read_b("b." + name) if in_range(row[2]["PAR(1)"])]
         lines.append("# branch %s: %s" % (name, desc))
         seg = None
@@ -187,11 +215,13 @@ def main():
             stable = 1 if pt < 0 else 0
             lines.append("%.10g %.10g %.10g %d" % (f, p2p, bias, stable))
             if ty > 0 and ty % 10 in TYPES:
-                ev = (TYPES[ty % 10], f, p2p, bias, name)
+                ev = (TYPES[ty % 10], f, p2p, bias, name, phase0_state(result(par["LAB"])))
                 # a pitchfork's new branch leaves the BP at df/ds = 0: AUTO
                 # reports that tangency as a fold at the start; it is the BP
                 if ev[0] == "LP" and bp_f is not None and abs(f - bp_f) < 1e-6 * bp_f:
                     dropped.append(ev)
+                elif mult.get(abs(pt), 0.0) > HUGE_MULT:
+                    unresolved.append(ev + (mult[abs(pt)],))
                 else:
                     events.append(ev)
             if seg is None or seg[1] != stable:
@@ -205,9 +235,15 @@ def main():
     print("# AUTO-07p peer check: default joint, a = 1, f in [1, 40]; points in %s"
           % os.path.join(out, "branches.txt"))
     print("# event type f p2p_deg bias_deg branch")
-    for ty, f, p2p, bias, name in events:
+    for ty, f, p2p, bias, name, _ in events:
         print("event %s %.8f %.6f %.6f %s" % (ty, f, p2p, bias, name))
-    for ty, f, p2p, bias, name in dropped:
+    print("# start type f theta_deg omega_deg branch: the event's orbit at the drive's phase 0")
+    for ty, f, p2p, bias, name, state in events:
+        print("start %s %.8f %.10g %.10g %s" % (ty, f, state[0], state[1], name))
+    for ty, f, p2p, bias, name, _, m in unresolved:
+        print("# unresolved: %s at f %.8f on %s (p2p %.6f deg), Floquet multipliers %.6g"
+              % (ty, f, name, p2p, m))
+    for ty, f, p2p, bias, name, _ in dropped:
         print("# not an event: %s at f %.8f on %s, the pitchfork's tangency at its BP"
               % (ty, f, name))
     print("# segment branch stable f_from f_to p2p_from p2p_to bias_from bias_to")
