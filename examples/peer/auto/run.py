@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """run.py: the AUTO-07p peer check of the default joint's frequency response.
 
-Usage: python3 run.py OUTDIR [--no-check-start]
+Usage: python3 run.py OUTDIR [--no-check-start] [--period-doubled]
 
 Continues the periodic orbits of the default joint at a = 1 over the drive
 frequency f in [1, 40] with AUTO-07p (joint.c, c.joint), from three starts
@@ -15,7 +15,10 @@ that joint-ode.c integrates to a steady state with the same right-hand side:
           --no-check-start);
 
 then switches branches at every branch point (BP) found, in both
-directions (asym+, asym-: the two orbits of a symmetry-breaking pitchfork).
+directions (asym+, asym-: the two orbits of a symmetry-breaking pitchfork),
+and with --period-doubled at the first period doubling (PD) of each of
+those new branches, onto the orbit of twice the period (its p2p and bias
+over the doubled period).
 AUTO detects folds (LP), branch points (BP), period doubling (PD) and torus
 bifurcations (TR, printed NS); stability is AUTO's, from the Floquet
 multipliers.
@@ -127,6 +130,7 @@ def metrics(par):
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     check_start = "--no-check-start" not in sys.argv[1:]
+    doubled = "--period-doubled" in sys.argv[1:]
     if len(args) != 1:
         sys.stderr.write(__doc__)
         return 2
@@ -200,6 +204,20 @@ def main():
                 rb = cont(bname, bp, ISW=-1, DS=sign * 0.01)
                 runs.append((bname, rb, "branch switch at BP %d of %s (f %.6f), DS %+g" %
                              (k + 1, name, bp["PAR(1)"], sign * 0.01), bp["PAR(1)"]))
+    if doubled:
+        for name, r, _, bp_f in list(runs):
+            if bp_f is None:
+                continue
+            mult = read_d_floquet("d." + name)
+            pds = [pd for pd in r("PD") if in_range(pd["PAR(1)"])
+                   and mult.get(abs(pd["PT"]), 0.0) <= HUGE_MULT]
+            if pds:
+                # the doubled orbit's two directions are one orbit shifted
+                # by a drive period: one run
+                pname = name + "-pd1"
+                rp = cont(pname, pds[0], ISW=-1, DS=0.01)
+                runs.append((pname, rp, "branch switch at PD 1 of %s (f %.6f): period 2/f"
+                             % (name, pds[0]["PAR(1)"]), None))
     check = None
     if check_start:
         check = cont("check", dat="start-check", PAR={1: 15.0, 2: 1.0, 11: 1 / 15.0}, DS=0.01)
