@@ -554,6 +554,9 @@ typedef struct
   double fastest;           /* the fastest linear rate max |pole| (1/time); 0: unknown */
   double spin_limit;        /* give up once |theta - theta_rest| exceeds it, rad
                                (pi; > 0, INFINITY: never) */
+  int balance;              /* AJ_STEADY_AUTO tries harmonic balance first (1;
+                               aj_point_eval clears it for a start of the
+                               caller's: the search then runs from it) */
 } aj_steady_options;
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */

@@ -29,6 +29,27 @@
 #define MAX_PLANS 16            /* sizes MIN_SAMPLES << i */
 #define FLOQUET_TOL 1e-7        /* on the monodromy's trace and determinant */
 #define FLOQUET_MAX_STEPS 65536
+/* The automatic method's trial (aj__steady_hb_auto): harmonics and Newton
+   steps per harmonic count at most.  A smooth orbit needs 6 to 20
+   harmonics from accuracy 1e-3 deg to 1e-10 rad; one that needs more has
+   kinks (an unevenly clipped drive), and integration is cheaper there. */
+#define AUTO_HARMONICS 16
+#define AUTO_NEWTON 10
+/* samples per harmonic at most (a smooth orbit needs 4 or 8: more is the
+   aliasing of kinks), and torque evaluations before the floquet
+   multipliers at most (a smooth orbit takes 150 to 500, the integration
+   of its period 1,800 and more) */
+#define AUTO_RATIO 8
+#define AUTO_EVALS 1500
+/* ... and the orbit found is taken only within this distance of the
+   linear one, relative to its size (departure): further out the
+   nonlinearity may hold several stable orbits, and the one integration
+   from the linear orbit reaches (the automatic method's answer before
+   harmonic balance) need not be the one Newton reached.  In Fig. 4A's
+   map (mu_m, f) the orbits an integration did not reach (it left the
+   range) were all further than 0.4 out; 0.25 takes 87% of its balanced
+   orbits. */
+#define AUTO_DEPARTURE 0.25
 
 struct aj_hb
 {
@@ -39,12 +60,15 @@ struct aj_hb
   double *theta, *omega, *accel, *torque, *d_theta, *d_omega, *u[2];
   fftw_complex *g_theta, *g_omega;  /* 1/N DFT of the derivatives, 0..N/2 */
   double *x, *r, *dx, *xt, *jac;    /* 2 hmax + 1, and its square */
+  double *xlin;                 /* the linear solution Newton started from */
+  double *sine;                 /* sin (2 pi j / nmax), j < nmax: the drive's samples */
   size_t *perm;
   aj_params p;                  /* the model of the drive samples and series */
   size_t h, n;                  /* harmonics and samples of the series */
   size_t n_drive;               /* samples the drive is sampled at (0: none) */
   int solved;
   unsigned long evals;
+  unsigned long budget;         /* evals at most (0: no limit; the automatic trial's) */
   double top, tres, alias;      /* the last evaluation's criteria, rad */
 };
 
@@ -100,10 +124,13 @@ aj_hb_alloc (size_t hmax)
   int ok = hb->buf && hb->spec && hb->g_theta && hb->g_omega;
   for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++)
     ok &= (*arrays[i] = malloc (n * sizeof (double))) != NULL;
-  double **vectors[] = { &hb->x, &hb->r, &hb->dx, &hb->xt };
+  double **vectors[] = { &hb->x, &hb->r, &hb->dx, &hb->xt, &hb->xlin };
   for (size_t i = 0; i < sizeof vectors / sizeof *vectors; i++)
     ok &= (*vectors[i] = calloc (m, sizeof (double))) != NULL;
   ok &= (hb->jac = malloc (m * m * sizeof *hb->jac)) != NULL;
+  ok &= (hb->sine = malloc (n * sizeof *hb->sine)) != NULL;
+  for (size_t j = 0; ok && j < n; j++)
+    hb->sine[j] = sin (AJ_TWO_PI * (double) j / (double) n);
   ok &= (hb->perm = malloc (m * sizeof *hb->perm)) != NULL;
   /* One plan pair per power of two up to nmax, on the same arrays (only
      their first N entries are used): planning happens here alone. */
@@ -139,7 +166,7 @@ aj_hb_free (aj_hb *hb)
   fftw_free (hb->g_theta);
   fftw_free (hb->g_omega);
   double *arrays[] = { hb->theta, hb->omega, hb->accel, hb->torque, hb->d_theta,
-                       hb->d_omega, hb->u[0], hb->u[1], hb->x, hb->r, hb->dx, hb->xt, hb->jac };
+                       hb->d_omega, hb->u[0], hb->u[1], hb->x, hb->r, hb->dx, hb->xt, hb->jac, hb->sine, hb->xlin };
   for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++)
     free (arrays[i]);
   free (hb->perm);
@@ -211,16 +238,18 @@ project (const fftw_complex *g, size_t row, long l, int sine)
   return row_sine ? g_re (g, k - l) - g_re (g, k + l) : g_im (g, k - l) - g_im (g, k + l);
 }
 
-/* The drive's clipped activations at the samples, as the model takes them. */
+/* The drive's clipped activations at the samples, as the model takes them
+   (every drive is a function of sin (tau): the workspace's table). */
 static void
 sample_drive (aj_hb *hb)
 {
   if (hb->n_drive == hb->n)
     return;
+  size_t stride = hb->nmax / hb->n;
   for (size_t j = 0; j < hb->n; j++)
     {
       double A[2];
-      aj__drive_at_phase (&hb->p, hb->p.amplitude, AJ_TWO_PI * (double) j / (double) hb->n, A);
+      aj__drive_at_sine (&hb->p, hb->p.amplitude, hb->sine[j * stride], A);
       hb->u[0][j] = aj__clip (A[0]);
       hb->u[1][j] = aj__clip (A[1]);
     }
@@ -333,13 +362,20 @@ aj_hb_residual (aj_hb *hb, const aj_params *p, size_t nharm, const double x[],
 
 /* ----------------------------------------------------------------- solve */
 
+/* |(a, b)|: hypot without its care for overflow (coefficients are angles). */
+static inline double
+amp (double a, double b)
+{
+  return sqrt (a * a + b * b);
+}
+
 /* |c0| + sum_k |(a_k, b_k)|: a bound on the largest |theta(t)| of a series. */
 static double
 series_norm (const double x[], size_t h)
 {
   double s = fabs (x[0]);
   for (size_t k = 1; k <= h; k++)
-    s += hypot (x[2 * k - 1], x[2 * k]);
+    s += amp (x[2 * k - 1], x[2 * k]);
   return s;
 }
 
@@ -355,7 +391,8 @@ vec_norm (const double v[], size_t m)
 /* The linear solution (asymjoint(7) section 4: theta_k = sum_i H_i(j k w)
    U_i[k], as lib/response.c has it) of the drive clipped at 4 hmax samples
    into hb->x (all hmax harmonics: a start, so the aliasing does not
-   matter), and in *H0 the fewest harmonics whose tail is below ACC. */
+   matter), and in *H0 the fewest harmonics whose tail is below ACC
+   (hmax + 1 when even the top harmonic is above it). */
 static int
 linear_start (aj_hb *hb, double acc, size_t *h0)
 {
@@ -375,7 +412,7 @@ linear_start (aj_hb *hb, double acc, size_t *h0)
   memset (hb->x, 0, (2 * hb->hmax + 1) * sizeof *hb->x);
   hb->x[0] = lin.theta_star + hb->g_omega[0][0] / lin.k;
   double tail = 0;
-  *h0 = hb->hmax;
+  *h0 = hb->hmax + 1;
   for (size_t k = hb->hmax; k >= 1; k--)
     {
       double kw = (double) k * w, dr = lin.k - lin.inertia * kw * kw, di = lin.c * kw;
@@ -384,8 +421,9 @@ linear_start (aj_hb *hb, double acc, size_t *h0)
       hb->x[2 * k - 1] = xr, hb->x[2 * k] = -xi;
       if (tail <= acc)
         *h0 = k;
-      tail += hypot (xr, xi);
+      tail += amp (xr, xi);
     }
+  memcpy (hb->xlin, hb->x, (2 * hb->hmax + 1) * sizeof *hb->x);
   return AJ_OK;
 }
 
@@ -393,8 +431,8 @@ linear_start (aj_hb *hb, double acc, size_t *h0)
 static double
 top_harmonics (const double x[], size_t h)
 {
-  double top = hypot (x[2 * h - 1], x[2 * h]);
-  return h >= 2 ? top + hypot (x[2 * h - 3], x[2 * h - 2]) : top;
+  double top = amp (x[2 * h - 1], x[2 * h]);
+  return h >= 2 ? top + amp (x[2 * h - 3], x[2 * h - 2]) : top;
 }
 
 /* Newton at the current size from hb->x: 0 when converged, with the
@@ -412,6 +450,8 @@ newton (aj_hb *hb, const aj_hb_options *o, double acc, double tol, unsigned *ste
   int converged = 0;
   for (unsigned it = 0; it < o->max_newton && !converged; it++)
     {
+      if (hb->budget && hb->evals > hb->budget)
+        AJ_FAIL (AJ_ENOBALANCE);
       int sign;
       if (gsl_linalg_LU_decomp (&a.matrix, &perm, &sign) || gsl_linalg_LU_solve (&a.matrix, &perm, &rv.vector, &dv.vector))
         AJ_FAIL (AJ_ENOBALANCE);
@@ -453,7 +493,7 @@ newton (aj_hb *hb, const aj_hb_options *o, double acc, double tol, unsigned *ste
   for (size_t nn = h + 1; nn <= hb->n / 2; nn++)
     {
       double nw = (double) nn * w;
-      kdyn = fmin (kdyn, hypot (kbar - hb->p.inertia * nw * nw, cbar * nw));
+      kdyn = fmin (kdyn, amp (kbar - hb->p.inertia * nw * nw, cbar * nw));
     }
   hb->tres = tres / fmax (kdyn, DBL_MIN);
   return AJ_OK;
@@ -469,7 +509,7 @@ tail (const double x[], size_t h)
   double r1 = top_harmonics (x, h);
   if (r1 == 0 || h < 4)
     return 2 * r1;
-  double r0 = hypot (x[2 * h - 5], x[2 * h - 4]) + hypot (x[2 * h - 7], x[2 * h - 6]);
+  double r0 = amp (x[2 * h - 5], x[2 * h - 4]) + amp (x[2 * h - 7], x[2 * h - 6]);
   return r1 < r0 ? r1 / (1 - r1 / r0) : INFINITY;
 }
 
@@ -505,28 +545,34 @@ aliasing (aj_hb *hb, double *change)
 /* The next harmonic count: from the decay of the top harmonics (pairs, so
    that a series of odd harmonics alone decays too), else twice as many. */
 static size_t
-grow (const aj_hb *hb, double acc)
+grow (const aj_hb *hb, double acc, size_t hmax, size_t *want)
 {
   size_t h = hb->h, next = 2 * h;
+  *want = next;
   if (h >= 4)
     {
       double r1 = hb->top;
-      double r0 = hypot (hb->x[2 * h - 5], hb->x[2 * h - 4]) + hypot (hb->x[2 * h - 7], hb->x[2 * h - 6]);
+      double r0 = amp (hb->x[2 * h - 5], hb->x[2 * h - 4]) + amp (hb->x[2 * h - 7], hb->x[2 * h - 6]);
       if (r0 > 0 && r1 > 0 && r1 < 0.9 * r0)
         {
           double more = 2 * log (acc / (4 * r1)) / log (r1 / r0);
-          next = h + (size_t) ceil (fmax (more, 0)) + 1;
+          next = h + (size_t) ceil (fmin (fmax (more, 0), 1e6)) + 1;
+          *want = next;
           /* at least a quarter more: an algebraic decay (a kinked drive)
              is slower than the geometric one assumed */
           size_t least = h + (h / 4 > 2 ? h / 4 : 2);
           next = next < least ? least : next > 3 * h ? 3 * h : next;
         }
     }
-  return next > hb->hmax ? hb->hmax : next;
+  return next > hmax ? hmax : next;
 }
 
-int
-aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *info)
+/* aj_hb_solve; QUICK (the automatic method's trial) gives up as soon as
+   the harmonics needed are seen to exceed o->hmax: when the linear
+   solution's tail already does, and when the decay of the top harmonics
+   predicts more than twice it. */
+static int
+solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *info, int quick)
 {
   if (!(o->accuracy > 0 && isfinite (o->accuracy)) || o->hmin < 1 || o->hmin > o->hmax
       || o->max_newton < 1)
@@ -536,11 +582,19 @@ aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *
     return status;
   hb->solved = 0;
   hb->evals = 0;
+  hb->budget = quick ? AUTO_EVALS : 0;
   hb->alias = NAN;
   size_t hmax = o->hmax < hb->hmax ? o->hmax : hb->hmax, h;
   double acc = o->accuracy;
   if ((status = linear_start (hb, acc / 2, &h)))
     return status;
+  if (quick && h > hmax)
+    {
+      if (info)
+        *info = (aj_hb_info) { .nharm = h, .evals = 0, .top = NAN, .residual = NAN,
+                               .aliasing = NAN };
+      AJ_FAIL (AJ_ENOBALANCE);
+    }
   /* Harmonics above the start's are dropped: the series grows from there,
      from at least START_HARMONICS when the drive moves the joint (the
      nonlinearity's first harmonics; fewer levels than growing from one). */
@@ -571,7 +625,7 @@ aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *
               hb->solved = 1;
               break;
             }
-          if (ratio >= MAX_RATIO)
+          if (ratio >= (quick ? AUTO_RATIO : MAX_RATIO))
             {
               status = aj__fail (AJ_ENOBALANCE);
               break;
@@ -584,7 +638,12 @@ aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *
           status = aj__fail (AJ_ENOBALANCE);
           break;
         }
-      size_t next = grow (hb, acc);
+      size_t want, next = grow (hb, acc, hmax, &want);
+      if (quick && want > 2 * hmax)
+        {
+          status = aj__fail (AJ_ENOBALANCE);
+          break;
+        }
       memset (hb->x + 2 * h + 1, 0, 2 * (next - h) * sizeof *hb->x);
       h = next;
     }
@@ -593,6 +652,12 @@ aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *
                            .evals = hb->evals, .top = hb->top, .residual = hb->tres,
                            .aliasing = hb->alias };
   return status;
+}
+
+int
+aj_hb_solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *info)
+{
+  return solve (hb, p, o, info, 0);
 }
 
 /* -------------------------------------------------------------- the orbit */
@@ -786,16 +851,17 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
 
 /* ---------------------------------------------------------- steady state */
 
-int
-aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
-              const aj_steady_options *so, aj_steady *out, aj_hb_info *info)
+/* aj_hb_steady, QUICK as for solve. */
+static int
+steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o, const aj_steady_options *so,
+        aj_steady *out, aj_hb_info *info, int quick)
 {
   if (so->nharm < 1 || so->nharm > AJ_MAX_HARMONICS)
     AJ_FAIL (GSL_EINVAL);
   aj_hb_info local;
   if (info == NULL)
     info = &local;
-  int status = aj_hb_solve (hb, p, o, info);
+  int status = solve (hb, p, o, info, quick);
   if (status)
     return status;
   double mono[4];
@@ -845,7 +911,29 @@ aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
 }
 
 int
-aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out)
+aj_hb_steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o,
+              const aj_steady_options *so, aj_steady *out, aj_hb_info *info)
+{
+  return steady (hb, p, o, so, out, info, 0);
+}
+
+/* How far the orbit found lies from the linear one Newton started from:
+   the bound series_norm puts on the largest |theta_hb(t) - theta_lin(t)|,
+   relative to the linear orbit's own (its mean left out). */
+static double
+departure (aj_hb *hb)
+{
+  size_t m = 2 * hb->hmax + 1;
+  for (size_t i = 0; i < m; i++)
+    hb->dx[i] = (i < 2 * hb->h + 1 ? hb->x[i] : 0) - hb->xlin[i];
+  double lin = series_norm (hb->xlin, hb->hmax) - fabs (hb->xlin[0]);
+  return series_norm (hb->dx, hb->hmax) / fmax (lin, DBL_MIN);
+}
+
+/* aj__steady_hb, and with QUICK the automatic method's trial. */
+static int
+steady_sim (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out, int quick,
+            double lo, double hi)
 {
   const aj_params *p = aj__sim_params (s);
   if (p == NULL)
@@ -856,14 +944,44 @@ aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out)
   /* rtol is half the accuracy asked of p2p (--accuracy): theta within it
      everywhere puts p2p within the accuracy. */
   ho.accuracy = fmax (aj__sim_rtol (s), 1e-14);
-  int status = aj_hb_steady (hb, p, &ho, o, out, &info);
+  if (quick)
+    ho.hmax = AUTO_HARMONICS, ho.max_newton = AUTO_NEWTON;
+  int status = steady (hb, p, &ho, o, out, &info, quick);
   aj__sim_count (s, info.evals);
   if (status)
     return status;
+  if (quick && out->unstable)
+    AJ_FAIL (AJ_EUNSTABLE);
+  if (quick && departure (hb) > AUTO_DEPARTURE)
+    AJ_FAIL (AJ_ENOBALANCE);
+  if (quick && !(out->max <= hi && out->min >= lo))
+    AJ_FAIL (AJ_ELEAVES);
   /* On the orbit at the simulation's time, as shooting leaves it. */
   double t0 = aj_sim_time (s);
   out->t0 = t0;
   if ((status = aj_hb_state (hb, t0, out->y0)))
     return status;
   return aj__sim_restart (s, t0, out->y0);
+}
+
+int
+aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out)
+{
+  return steady_sim (s, hb, o, out, 0, -INFINITY, INFINITY);
+}
+
+int
+aj__steady_hb_auto (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out,
+                    double lo, double hi)
+{
+  const aj_params *p = aj__sim_params (s);
+  /* Not tried where the model has kinks in the state that no series of a
+     few harmonics resolves (the activation-gated force is the clipped
+     activation times a force, the pull-only muscle clips the force at
+     zero), nor without passive stiffness, where an orbit may advance by
+     whole turns. */
+  if (p == NULL || p->gating == AJ_GATING_ACTIVATION || p->muscle_force == AJ_MUSCLE_TENSION
+      || p->eta_p == 0)
+    AJ_FAIL (AJ_ENOBALANCE);
+  return steady_sim (s, hb, o, out, 1, lo, hi);
 }

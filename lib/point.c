@@ -86,7 +86,7 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
   double start[AJ_DIM];
   q.freq = so.freq = freq;
   if (y0 != NULL)
-    start[0] = y0[0], start[1] = y0[1];
+    start[0] = y0[0], start[1] = y0[1], so.balance = 0;
   else if ((status = aj_response_orbit_start (pt->resp, freq, start)))
     return status;
   if ((status = aj_sim_set_params (pt->sim, &q)) || (status = aj_sim_reset (pt->sim, 0, start)))

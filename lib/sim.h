@@ -46,4 +46,12 @@ void aj__steady_multipliers (const double m[4], aj_steady *out);
    (rtol, the half of p2p's that --accuracy asks for) from S, which is
    left on the orbit at its current time. */
 int aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out);
+/* The automatic method's trial of it: AJ_ENOBALANCE at once for a model
+   with kinks in the state (activation gating, pull-only muscles) or
+   without passive stiffness, and as soon as the orbit is seen to need
+   more than a few dozen harmonics; AJ_EUNSTABLE for an unstable orbit,
+   AJ_ELEAVES for one outside theta in [LO, HI].  S is left untouched
+   unless it succeeds (its evaluation count aside). */
+int aj__steady_hb_auto (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out,
+                        double lo, double hi);
 #endif

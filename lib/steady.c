@@ -31,7 +31,7 @@ aj_steady_options_default (aj_steady_options *o, const aj_params *p)
                              .reference = p->theta_rest, .tol = 1e-9, .atol = 1e-15,
                              .max_periods = 20000, .samples = 256, .nharm = 8,
                              .method = AJ_STEADY_AUTO, .floquet = 0, .decay = 0,
-                             .fastest = 0, .spin_limit = AJ_PI };
+                             .fastest = 0, .spin_limit = AJ_PI, .balance = 1 };
 }
 
 void
@@ -395,6 +395,13 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
         AJ_FAIL (AJ_ELEAVES);
       return status;
     }
+  /* Automatic, from the linear orbit: harmonic balance first (lib/hb.c's
+     trial, which gives up early where it would be slow), its orbit taken
+     when stable, near the linear one and inside the range; else the
+     search below from the state as it was. */
+  if (o->method == AJ_STEADY_AUTO && o->balance
+      && aj__steady_hb_auto (s, w->hb, o, out, range_lo, range_hi) == AJ_OK)
+    return AJ_OK;
   /* The period map's tolerance is never tighter than half the
      integrator's rtol (relative to the peak-to-peak, so rtol of the
      amplitude): a period of steps leaves errors of about rtol of the

@@ -24,8 +24,8 @@ by_hand (const aj_params *p, const aj_sim_options *so, aj_steady_options o, cons
     status = aj_response_eval (r, p->freq, o.nharm, lin_h, lp);
   if (!status)
     status = aj_response_orbit_start (r, p->freq, y0);
-  if (start)
-    y0[0] = start[0], y0[1] = start[1];
+  if (start)     /* a start of the caller's: the search from it, no balance first */
+    y0[0] = start[0], y0[1] = start[1], o.balance = 0;
   o.freq = p->freq, o.phase = p->phase, o.reference = p->theta_rest;
   aj_steady_options_linear (&o, aj_response_linear (r));
   if (!status)

@@ -57,6 +57,7 @@ steady_at (const aj_params *p, aj_stepper st, double rtol, aj_steady *out, aj_st
   aj_sim_options_default (&so);
   so.stepper = st, so.rtol = rtol, so.atol = rtol / 1000;
   aj_steady_options_default (&o, p);
+  o.balance = 0;        /* the integration's stepper is tested: no harmonic balance first */
   aj_point *pt = aj_point_alloc (p, &so, &o);
   if (pt == NULL || aj_point_set_params (pt, p))
     {
