@@ -6,9 +6,11 @@
    prediction; the undriven joint, exact with one harmonic; Newton's steps
    from the linear start and its quadratic convergence; more accuracy,
    more harmonics, and the error within the accuracy; an unstable orbit
-   flagged as shooting flags it; the error codes. */
+   flagged as shooting flags it; the automatic method taking it, or
+   falling back to the search without it; the error codes. */
 #include <config.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
@@ -37,6 +39,29 @@ shoot (const aj_params *p, double rtol, aj_steady *out)
     status = aj_point_eval (pt, p->freq, NULL, AJ_POINT_STEADY, &r);
   if (status == AJ_OK || status == AJ_EUNSTABLE)   /* an unstable orbit is compared too */
     *out = r.steady, status = AJ_OK;
+  aj_point_free (pt);
+  return status;
+}
+
+/* The automatic method's steady state from the linear orbit, as the
+   tools take it, at --accuracy 1e-3 deg (rtol half of it in radians), with
+   or without harmonic balance first (BALANCE); *EVALS its cost. */
+static int
+auto_at (const aj_params *p, int balance, aj_steady *out, unsigned long *evals)
+{
+  aj_sim_options so;
+  aj_sim_options_default (&so);
+  so.rtol = 1e-3 / DEG / 2, so.atol = so.rtol / 1000;
+  aj_steady_options o;
+  aj_steady_options_default (&o, p);
+  o.balance = balance;
+  aj_point *pt = aj_point_alloc (p, &so, &o);
+  aj_point_result r;
+  int status = pt == NULL ? GSL_ENOMEM : aj_point_set_params (pt, p);
+  if (!status)
+    status = aj_point_eval (pt, p->freq, NULL, AJ_POINT_STEADY, &r);
+  *out = r.steady;
+  *evals = r.cost.rhs_evals;
   aj_point_free (pt);
   return status;
 }
@@ -97,7 +122,7 @@ int
 main (void)
 {
   gsl_set_error_handler_off ();
-  plan (36);
+  plan (43);
   hb = aj_hb_alloc (AJ_HB_MAX_HARMONICS);
   ok (hb != NULL, "workspace for %d harmonics", AJ_HB_MAX_HARMONICS);
   aj_params p;
@@ -347,6 +372,75 @@ main (void)
     double gap = multiplier_gap (st.floquet, sh.floquet);
     ok (fabs (st.p2p - sh.p2p) < 2e-6 && gap < 1e-3 * st.floquet_max,
         "the same orbit (p2p off by %.1g rad), the same multipliers (%.1g)", fabs (st.p2p - sh.p2p), gap);
+  }
+
+  /* The automatic method: harmonic balance where it is taken (nothing
+     integrated), the search without it where it falls back, bit for bit,
+     and within the accuracy of shooting at rtol 1e-12 of the same
+     attractor either way.  The default joint at f = 0.01, 1, 10 is
+     smooth; mu_m = 3 clips unevenly (the linear solution's tail alone
+     needs more harmonics than the trial allows), activation gating puts
+     kinks in the state (never tried); at mu_m 0.0705, eta_eff 1000, f =
+     22.57 (Fig. 4A's resonance) harmonic balance finds a stable orbit far
+     from the linear one that the integration from the linear orbit never
+     reaches (it leaves the joint's range): auto reports what integration
+     does. */
+  {
+    static const struct { double mu_m, eta_eff, freq; int gated, taken; } cases[] = {
+      { 1, 0, 0.01, 0, 1 }, { 1, 0, 1, 0, 1 }, { 1, 0, 10, 0, 1 },
+      { 3, 0, 1, 0, 0 }, { 3, 0, 10, 0, 0 }, { 3, 0, 1, 1, 0 },
+      { 0.070548, 1000, 22.5702, 0, 0 },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+      {
+        aj_params q;
+        aj_params_default (&q);
+        q.mu_m = cases[i].mu_m, q.freq = cases[i].freq;
+        if (cases[i].eta_eff > 0)
+          aj_params_set_eta_eff (&q, cases[i].eta_eff);
+        if (cases[i].gated)
+          q.gating = AJ_GATING_ACTIVATION;
+        aj_steady a, b, ref;
+        unsigned long ea, eb;
+        int sa = auto_at (&q, 1, &a, &ea), sb = auto_at (&q, 0, &b, &eb);
+        char what[80];
+        snprintf (what, sizeof what, "mu_m %g%s f %g", q.mu_m, cases[i].gated ? " gated" : "", q.freq);
+        if (cases[i].taken)
+          {
+            int sr = shoot (&q, 1e-12, &ref);
+            double d = fabs (a.p2p - ref.p2p) * DEG, db = fabs (a.bias - ref.bias) * DEG;
+            ok (sa == AJ_OK && sr == AJ_OK && a.periods == 0 && !a.unstable && d < 1e-3 && db < 1e-3
+                && ea < eb,
+                "auto, %s: harmonic balance (0 periods, %lu evaluations, fewer than the %lu without it), "
+                "p2p %.3g and bias %.3g deg off shooting's", what, ea, eb, d, db);
+          }
+        else
+          {
+            /* the fallback is the search without the trial: the same
+               result to the bit, or the same failure */
+            int same = sa == sb && (sa != AJ_OK || (a.p2p == b.p2p && a.bias == b.bias
+                                                    && a.periods == b.periods && a.periods > 0));
+            if (sa == AJ_OK)
+              {
+                int sr = shoot (&q, 1e-12, &ref);
+                double d = fabs (a.p2p - ref.p2p) * DEG;
+                /* the trial's budget: 1,500 evaluations, and the Newton
+                   step under way when it ran out (12 trial points of at
+                   most 128 samples) */
+                ok (same && sr == AJ_OK && d < 1e-3 && ea - eb <= 1500 + 12 * 128,
+                    "auto, %s: falls back (%lu periods, %lu evaluations of which %lu the trial's), "
+                    "p2p %.3g deg off shooting's", what, a.periods, ea, ea - eb, d);
+              }
+            else
+              {
+                aj_steady h;
+                int s_hb = hb_at (&q, 1e-3 / DEG / 2, &h, &info);
+                ok (same && s_hb == AJ_OK && !h.unstable && sa == AJ_ELEAVES,
+                    "auto, %s: harmonic balance's stable orbit (p2p %.4g deg) is not taken; "
+                    "the integration leaves the range, as without the trial", what, h.p2p * DEG);
+              }
+          }
+      }
   }
 
   /* Errors. */
