@@ -2,7 +2,9 @@
 # bench/run.sh: the cost of periodic steady states, for each method side by
 # side, on fixed workloads (make bench; not part of make check).
 #   bench/run.sh            AJ_BIN: the tools' directory; N: grid side (100);
-#                           METHODS: which methods (integrate shooting auto hb)
+#                           METHODS: which methods (integrate shooting auto hb);
+#                           WORKLOADS: which workloads (fig3b fig3d fig4a sweep40
+#                           threads memory)
 # For each workload and method it prints wall time, points per second, ODE
 # right-hand-side evaluations and periods per point, and the largest p2p
 # error against a tight-tolerance run (rtol 1e-12) of the same points, and
@@ -21,6 +23,8 @@ bin=${AJ_BIN:+$AJ_BIN/}
 N=${N:-100}
 ACC=${ACC:-1e-3}
 METHODS=${METHODS:-integrate shooting auto hb}   # a subset: METHODS=hb bench/run.sh
+WORKLOADS=${WORKLOADS:-fig3b fig3d fig4a sweep40 threads memory}
+wanted () { case " $WORKLOADS " in *" $1 "*) return 0;; esac; return 1; }
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/aj-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 now () { date +%s.%N; }
@@ -33,6 +37,7 @@ printf '%-8s %-20s %7s %9s %9s %10s %11s %8s %6s %6s\n' workload method wall_s p
 
 workload () {   # NAME then aj-map axes and options
   name=$1; shift
+  wanted "$name" || return 0
   for m in "integrate rest" "integrate orbit" "shooting orbit" "auto orbit" "hb orbit"; do
     method=${m% *} start=${m#* }
     case " $METHODS " in *" $method "*) ;; *) continue;; esac
@@ -67,6 +72,7 @@ workload fig3d --x eta_p:1e-2:1e3:$N --y freq:1e-2:1e2:$N --eta-a 1000
 workload fig4a --x mu_m:1e-2:1e2:$N --y freq:1e-2:1e2:$N --eta-eff 1000
 
 # A 40-point frequency sweep (aj-sweep), default parameters.
+if wanted sweep40; then
 for method in $METHODS; do
   ref=$method; [ "$method" = hb ] && ref=shooting
   "${bin}aj-sweep" --quiet --points 40 --method $ref --rtol 1e-12 --atol 1e-15 \
@@ -78,17 +84,20 @@ for method in $METHODS; do
     !/^#/ { n++; d = $2 - $22; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++; p += $18 }
     END { printf "%-8s %-20s %7.2f %9.0f %9s %10.2f %11.2g %8d %6d %6d\n", "sweep40", m, t, n / t, "-", p / n, err, over, 0, 0 }'
 done
+fi
 
 # Threads: the same map on one and on two threads.
+if wanted threads; then
 for t in 1 2; do
   t0=$(now)
   "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" --threads $t -o "$tmp/threads.dat"
   t1=$(now)
   echo "$t $(echo "$t1 - $t0" | bc)"
 done | awk '{ w[$1] = $2 } END { printf "# threads: fig3b on 1 thread %.2f s, on 2 threads %.2f s: speed-up %.2fx\n", w[1], w[2], w[1] / w[2] }'
+fi
 
 # Memory: a 1000 x 1000 map (linear metric, so it finishes in a minute).
-if [ -x /usr/bin/time ]; then
+if wanted memory && [ -x /usr/bin/time ]; then
   /usr/bin/time -f "%M" -o "$tmp/rss" "${bin}aj-map" --quiet --x eta_a:1:1e4:1000 \
     --y eta_p:1e-2:1e3:1000 --metric lin_p2p -o "$tmp/memory.dat"
   echo "# peak memory of a 1000 x 1000 aj-map: $(awk '{ printf "%.1f MB", $1 / 1024 }' "$tmp/rss")"
