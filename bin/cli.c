@@ -843,6 +843,8 @@ static const struct
     "                       Newton on the period map with the monodromy matrix,\n"
     "                       or harmonic balance (a Fourier series solved by\n"
     "                       Newton, harmonics grown to the accuracy); auto\n"
+    "                       balances from the linear orbit where that is cheap\n"
+    "                       and its orbit stable and near the linear one, else\n"
     "                       integrates two periods and shoots when their\n"
     "                       contraction is slow (auto)\n" },
   { "spin-limit", "      --spin-limit DEG the search fails as soon as |theta - theta_rest|\n"
