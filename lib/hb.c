@@ -30,9 +30,10 @@
 #define FLOQUET_TOL 1e-7        /* on the monodromy's trace and determinant */
 #define FLOQUET_MAX_STEPS 65536
 /* The automatic method's trial (aj__steady_hb_auto): harmonics and Newton
-   steps per harmonic count at most.  A smooth orbit needs 6 to 20
-   harmonics from accuracy 1e-3 deg to 1e-10 rad; one that needs more has
-   kinks (an unevenly clipped drive), and integration is cheaper there. */
+   steps per harmonic count at most.  A smooth orbit of the default joint
+   needs 7 to 10 harmonics at the tools' accuracies (1e-3 and 1e-4 deg),
+   17 to 20 at 1e-10 rad (t-hb); one that needs more has kinks (an
+   unevenly clipped drive), and integration is cheaper there. */
 #define AUTO_HARMONICS 16
 #define AUTO_NEWTON 10
 /* samples per harmonic at most (a smooth orbit needs 4 or 8: more is the
@@ -391,8 +392,7 @@ vec_norm (const double v[], size_t m)
 /* The linear solution (asymjoint(7) section 4: theta_k = sum_i H_i(j k w)
    U_i[k], as lib/response.c has it) of the drive clipped at 4 hmax samples
    into hb->x (all hmax harmonics: a start, so the aliasing does not
-   matter), and in *H0 the fewest harmonics whose tail is below ACC
-   (hmax + 1 when even the top harmonic is above it). */
+   matter), and in *H0 the fewest harmonics whose tail is below ACC. */
 static int
 linear_start (aj_hb *hb, double acc, size_t *h0)
 {
@@ -412,7 +412,7 @@ linear_start (aj_hb *hb, double acc, size_t *h0)
   memset (hb->x, 0, (2 * hb->hmax + 1) * sizeof *hb->x);
   hb->x[0] = lin.theta_star + hb->g_omega[0][0] / lin.k;
   double tail = 0;
-  *h0 = hb->hmax + 1;
+  *h0 = hb->hmax;
   for (size_t k = hb->hmax; k >= 1; k--)
     {
       double kw = (double) k * w, dr = lin.k - lin.inertia * kw * kw, di = lin.c * kw;

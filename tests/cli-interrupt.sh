@@ -6,9 +6,10 @@
 
 # eta_a = 1e12 with the explicit rk8pd: one point integrates ~4e7
 # right-hand sides, a few seconds (row 0, eta_a = 1, is instant); aj-sweep
-# (Floquet multipliers too) takes as long at eta_a = 1e11.
-MAP="--x mu_m:1:1:1 --y eta_a:1:1e12:2 --freq 1 --stepper rk8pd --metric p2p,evals --threads 1"
-SWEEP="--points 1 --fmin 1 --fmax 1 --eta-a 1e11 --stepper rk8pd"
+# (Floquet multipliers too) takes as long at eta_a = 1e11.  --method
+# integrate: the default auto balances such a point in microseconds.
+MAP="--x mu_m:1:1:1 --y eta_a:1:1e12:2 --freq 1 --stepper rk8pd --metric p2p,evals --threads 1 --method integrate"
+SWEEP="--points 1 --fmin 1 --fmax 1 --eta-a 1e11 --stepper rk8pd --method integrate"
 BOUND=2         # seconds from the signal to the exit
 
 now () { date +%s.%N; }

@@ -127,11 +127,13 @@ ok $([ $second -eq 2 ] && grep -q "being written by process $first" "$TMP/err"; 
   "aj-map: a second run on a busy -o exits 2 naming the holder ($second)"
 ok $([ $st -eq 0 ] && cmp -s "$D/cc" "$D/cc-ref"; echo $?) \
   "aj-map: the first run finishes with the uninterrupted file"
-"$BIN/aj-sweep" --points 200 --quiet -o "$D/sw" 2> /dev/null &
+# (integrated: the default auto balances 200 points in a few tens of ms,
+# and the first run would be done before the second starts)
+"$BIN/aj-sweep" --points 200 --method integrate --quiet -o "$D/sw" 2> /dev/null &
 first=$!
 n=0
 until [ -s "$D/sw.part" ] || [ $n -ge 100 ]; do sleep 0.02; n=$((n + 1)); done
-"$BIN/aj-sweep" --points 200 --quiet -o "$D/sw" 2> "$TMP/err"
+"$BIN/aj-sweep" --points 200 --method integrate --quiet -o "$D/sw" 2> "$TMP/err"
 second=$?
 kill $first 2> /dev/null; wait $first
 ok $([ $second -eq 2 ] && grep -q "being written by process" "$TMP/err"; echo $?) \
