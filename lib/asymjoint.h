@@ -558,6 +558,9 @@ typedef struct
                                harmonics 0..nharm (an aj_steady's h, relative to
                                sin (n (w t + phase))) instead of the linear
                                solution; NULL (default) */
+  int balance;              /* AJ_STEADY_AUTO tries harmonic balance first (1;
+                               aj_point_eval clears it for a start of the
+                               caller's: the search then runs from it) */
 } aj_steady_options;
 
 /* Defaults, with freq, phase and reference (theta_rest) from P. */

@@ -79,4 +79,12 @@ int aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_stead
 const double *aj__hb_series (const aj_hb *hb, size_t *h, size_t *n);
 /* The samples for H harmonics at RATIO samples a harmonic (a power of two). */
 size_t aj__hb_samples_for (size_t h, size_t ratio);
+/* The automatic method's trial of it: AJ_ENOBALANCE at once for a model
+   with kinks in the state (activation gating, pull-only muscles) or
+   without passive stiffness, and as soon as the orbit is seen to need
+   more than a few dozen harmonics; AJ_EUNSTABLE for an unstable orbit,
+   AJ_ELEAVES for one outside theta in [LO, HI].  S is left untouched
+   unless it succeeds (its evaluation count aside). */
+int aj__steady_hb_auto (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out,
+                        double lo, double hi);
 #endif
