@@ -148,8 +148,8 @@ AM_TESTS_ENVIRONMENT = top_srcdir='$(top_srcdir)'; top_builddir='$(top_builddir)
 # ----------------------------------------------------------------- examples
 # Installed under $(docdir)/examples, where the man pages point.
 exampledir = $(docdir)/examples
-dist_example_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/minimal.c
-dist_example_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh
+dist_example_DATA = examples/bode.gp examples/sweep.gp examples/joints.gp examples/frc.gp examples/minimal.c
+dist_example_SCRIPTS = examples/sweep.sh examples/slurm-map.sh examples/joints.sh examples/frc.sh
 examplepaperdir = $(docdir)/examples/paper
 dist_examplepaper_DATA = examples/paper/style.gp examples/paper/fig2.gp examples/paper/fig3.gp \
 	examples/paper/fig4.gp
@@ -187,7 +187,7 @@ installcheck-local:
 	  `PKG_CONFIG_PATH='$(DESTDIR)$(pkgconfigdir)' $(PKG_CONFIG) --cflags --libs asymjoint` -lm
 	LD_LIBRARY_PATH='$(DESTDIR)$(libdir)' ./installcheck.tmp/example | grep -q '^k .* regime [0-3]$$'
 	@# the examples the man pages name, installed where they say
-	for f in bode.gp sweep.gp sweep.sh joints.sh slurm-map.sh minimal.c paper/claims.sh paper/fig4.gp paper/readings/gated-tension-stops; do \
+	for f in bode.gp sweep.gp sweep.sh joints.sh frc.gp frc.sh slurm-map.sh minimal.c paper/claims.sh paper/fig4.gp paper/readings/gated-tension-stops; do \
 	  test -f '$(DESTDIR)$(docdir)/examples/'$$f || { echo "not installed: examples/$$f"; exit 1; }; \
 	done
 	'$(DESTDIR)$(bindir)/aj-bode' --version > /dev/null
@@ -206,6 +206,8 @@ FIG4_READINGS = gated:mu_j=0.03 gated:mu_j=0.01
 figures: all
 	N=$(N) AJ_BIN=$(abs_top_builddir)/bin $(SHELL) $(top_srcdir)/examples/paper/render.sh out/paper
 	cp out/paper/fig2.png out/paper/fig3.png out/paper/fig4.png $(top_srcdir)/doc/
+	AJ_BIN=$(abs_top_builddir)/bin $(SHELL) $(top_srcdir)/examples/frc.sh out/frc
+	cp out/frc/frc.png $(top_srcdir)/doc/
 	for r in $(FIG4_READINGS); do \
 	  name=`echo "$$r" | sed 's/[:=]/-/g'`; \
 	  READING=$$r FIGS=fig4 N=$(N) AJ_BIN=$(abs_top_builddir)/bin \

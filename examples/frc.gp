@@ -6,43 +6,48 @@
 # 3 bias_deg).
 if (!exists("dir")) dir = '.'
 if (exists("outfile")) {
-  set terminal pngcairo size 1100,850 enhanced font ",10"
+  set terminal pngcairo size 1300,900 enhanced font ",10"
   set output outfile
 }
 frc = dir.'/frc.dat'
 up = dir.'/sweep-up.dat'
 down = dir.'/sweep-down.dat'
-stable(y) = column(22) == 1 ? y : 1/0
-unstable(y) = column(22) == 0 ? y : 1/0
+# an event's row belongs to both sides: the lines meet there
+stable(y) = column(22) == 1 || strcol(23) ne "-" ? y : 1/0
+unstable(y) = column(22) == 0 || strcol(23) ne "-" ? y : 1/0
 event(y) = strcol(23) ne "-" ? y : 1/0
 is(e, y) = strcol(23) eq e ? y : 1/0
-set multiplot layout 2,1 title "Branches of periodic orbits, default joint, a = 1: stable (solid), unstable (dashed), a slow sweep up and down (points)"
-set logscale x
-set xrange [1:40]
+set multiplot layout 2,2 title "Branches of periodic orbits, default joint, a = 1: stable (solid), unstable (dashed), a slow sweep up and down (points); below, the band of hysteresis"
 set grid xtics ytics mxtics
 set key top left
 set lmargin 10
-set ylabel "peak-to-peak  [deg]"
-unset xlabel
-plot frc u 1:(stable($2)) w l lw 2 lc rgb "#1f77b4" t "stable", \
-     frc u 1:(unstable($2)) w l lw 1.5 dt 2 lc rgb "#1f77b4" t "unstable", \
-     up u 1:2 w p pt 6 ps 0.7 lc rgb "#d62728" t "sweep up", \
-     down u 1:2 w p pt 2 ps 0.7 lc rgb "#2ca02c" t "sweep down", \
-     frc u 1:(event($2)) w p pt 7 ps 1.3 lc rgb "black" notitle, \
-     frc u 1:(is("LP", $2)):23 w labels offset 2,0.8 notitle, \
-     frc u 1:(is("BP", $2)):23 w labels offset 2,0.8 notitle, \
-     frc u 1:(is("PD", $2)):23 w labels offset -2.5,-1 notitle, \
-     frc u 1:(is("NS", $2)):23 w labels offset 2,-1 notitle
-set ylabel "bias (mean - theta_{rest})  [deg]"
-set xlabel "f  [cycles per unit time]"
-plot frc u 1:(stable($3)) w l lw 2 lc rgb "#1f77b4" t "stable", \
-     frc u 1:(unstable($3)) w l lw 1.5 dt 2 lc rgb "#1f77b4" t "unstable", \
-     up u 1:3 w p pt 6 ps 0.7 lc rgb "#d62728" t "sweep up", \
-     down u 1:3 w p pt 2 ps 0.7 lc rgb "#2ca02c" t "sweep down", \
-     frc u 1:(event($3)) w p pt 7 ps 1.3 lc rgb "black" notitle, \
-     frc u 1:(is("LP", $3)):23 w labels offset 2,0.8 notitle, \
-     frc u 1:(is("BP", $3)):23 w labels offset 2,0.8 notitle, \
-     frc u 1:(is("PD", $3)):23 w labels offset -2.5,-1 notitle, \
-     frc u 1:(is("NS", $3)):23 w labels offset 2,-1 notitle
+# panel (column, label): the whole range in log f, then the band
+do for [panel = 1:4] {
+  y = panel % 2 == 1 ? 2 : 3
+  if (panel <= 2) {
+    set logscale x
+    set xrange [1:40]
+    set xtics auto
+    unset xlabel
+  } else {
+    unset logscale x
+    set xrange [12.5:17]
+    set xtics 0.5
+    set xlabel "f  [cycles per unit time]"
+  }
+  if (panel == 3) { set key bottom right } else { set key top left }
+  if (y == 2) { set ylabel "peak-to-peak  [deg]"; set yrange [0:200] } else { set ylabel "bias (mean - theta_{rest})  [deg]"; set yrange [-50:50] }
+  if (panel > 2 && y == 2) { set yrange [40:160] }
+  if (panel > 2 && y == 3) { set yrange [-20:20] }
+  plot frc u 1:(stable(column(y))) w l lw 2 lc rgb "#1f77b4" t "stable", \
+       frc u 1:(unstable(column(y))) w l lw 1.5 dt 2 lc rgb "#1f77b4" t "unstable", \
+       up u 1:y w p pt 6 ps 0.7 lc rgb "#d62728" t "sweep up", \
+       down u 1:y w p pt 2 ps 0.7 lc rgb "#2ca02c" t "sweep down", \
+       frc u 1:(event(column(y))) w p pt 7 ps 1.3 lc rgb "black" notitle, \
+       frc u 1:(is("LP", column(y))):23 w labels offset 2,0.8 notitle, \
+       frc u 1:(is("BP", column(y))):23 w labels offset 2,0.8 notitle, \
+       frc u 1:(is("PD", column(y))):23 w labels offset -2.5,-1 notitle, \
+       frc u 1:(is("NS", column(y))):23 w labels offset 2,-1 notitle
+}
 unset multiplot
 if (!exists("outfile")) pause -1 "press return"

@@ -13,9 +13,11 @@ bin=${AJ_BIN:+$AJ_BIN/}
 here=$(dirname "$0")
 mkdir -p "$dir"
 range="--fmin 1 --fmax 40"
-"${bin}aj-sweep" $range --continue --accuracy 1e-4 --quiet -o "$dir/frc.dat"
+"${bin}aj-sweep" $range --continue --max-step 0.02 --accuracy 1e-4 --quiet -o "$dir/frc.dat"
 for way in up down; do
-  "${bin}aj-sweep" $range --points 200 --sweep $way --accuracy 1e-4 --quiet -o "$dir/sweep-$way.dat"
+  # a point the jump carries out of the joint's range fails: its reason goes to the log
+  "${bin}aj-sweep" $range --points 400 --sweep $way --accuracy 1e-4 --quiet -o "$dir/sweep-$way.dat" \
+    2> "$dir/sweep-$way.log"
 done
 if command -v gnuplot > /dev/null; then
   gnuplot -e "dir='$dir'; outfile='$dir/frc.png'" "$here/frc.gp"

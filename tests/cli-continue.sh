@@ -3,7 +3,8 @@
 # block a branch, the columns branch, stable, event at the end, stable as
 # the floquet column says), its events against plain sweeps that know
 # nothing of continuation (the fold is where a sweep from the linear orbit
-# jumps off the low branch), --over against single points, and the usage
+# jumps off the low branch; slow sweeps up and down differ exactly between
+# the located events), --over against single points, and the usage
 # errors.  The library's numbers (every event against shooting's
 # multipliers) are checked in t-cont.
 . "$top_srcdir/tests/lib.sh"
@@ -49,6 +50,29 @@ p_hi=$("$BIN/aj-sweep" --fmin "$hi" --fmax "$hi" --points 1 --method shooting | 
 p_lp=$(rows "$TMP/frc" | awk '$NF == "LP" { print $2 }')
 awk -v a="$p_lo" -v b="$p_hi" -v c="$p_lp" 'BEGIN { exit !(a < c && c - a < 2 && b > 100) }'
 ok $? "LP: 0.001 below it shooting finds the low branch (p2p $p_lo, fold $p_lp), above it jumps ($p_hi)"
+
+# Hysteresis: slow sweeps up and down (--sweep, each point from the
+# previous one's orbit) over 13..17 differ exactly on the band between the
+# located events where the branches they follow end: the low branch's fold
+# (up) and the period doubling of the asymmetric pair the down sweep takes
+# past the branch point.  Below the PD the down sweep meets the
+# period-doubled orbit, which no period-1 search converges to: those rows
+# fail (nan), within 0.1 below it (AUTO-07p finds its second PD at
+# 13.642).  Differ: more than 1 deg apart in p2p (the branches are 50 to
+# 100 deg apart there; outside the band both sweeps land on one orbit, to
+# the accuracy).
+f_pd=$(rows "$TMP/frc" | awk '$NF == "PD" { print $1; exit }')
+for way in up down; do
+  "$BIN/aj-sweep" --fmin 13 --fmax 17 --points 81 --sweep $way --accuracy 1e-4 --quiet 2> /dev/null \
+    | rows /dev/stdin | awk '{ print $1, $2 }' | sort -g > "$TMP/sweep-$way"
+done
+paste "$TMP/sweep-up" "$TMP/sweep-down" | awk -v lp="$f_lp" -v pd="$f_pd" '
+  $1 != $3 { bad = "grids differ" }
+  $2 == "nan" || $4 == "nan" { if ($2 == "nan" || $1 > pd || $1 < pd - 0.1) bad = bad " nan at " $1; next }
+  { d = $2 - $4; if (d < 0) d = -d; differ = d > 1; inside = $1 > pd && $1 < lp
+    if (differ != inside) bad = bad " at " $1; if (inside) n++ }
+  END { if (bad) print "# " bad; print "# " n " points on the band"; exit bad != "" || n < 40 }'
+ok $? "--sweep up and down differ exactly between the PD ($f_pd) and the LP ($f_lp)"
 
 # --branch-switch no: the two ends' branches alone.
 run aj-sweep --continue --fmin 1 --fmax 40 --accuracy 1e-6 --branch-switch no

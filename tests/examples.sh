@@ -24,6 +24,12 @@ if [ -n "${GNUPLOT:-}" ] && command -v "$GNUPLOT" > /dev/null; then
   sig=$(head -c 4 "$TMP/sweep/sweep.png" | od -An -c | tr -d ' ')
   [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/sweep/sweep.png")" -gt 20000 ]
   ok $? "sweep.png is a non-trivial PNG"
+  AJ_BIN="$BIN" sh "$top_srcdir/examples/frc.sh" "$TMP/frc" 2> "$TMP/frc.err"
+  ok $(( $? || $(wc -c < "$TMP/frc.err") )) "examples/frc.sh runs without complaint"
+  sig=$(head -c 4 "$TMP/frc/frc.png" | od -An -c | tr -d ' ')
+  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/frc/frc.png")" -gt 20000 ] \
+    && [ "$(grep -c '^# branch = ' "$TMP/frc/frc.dat")" -ge 4 ]
+  ok $? "frc.png is a non-trivial PNG, of four branches or more"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/joints.sh" "$TMP/joints" 2> "$TMP/jt.err"
   ok $(( $? || $(wc -c < "$TMP/jt.err") )) "examples/joints.sh runs without complaint"
   sig=$(head -c 4 "$TMP/joints/joints.png" | od -An -c | tr -d ' ')
@@ -36,8 +42,16 @@ else
   skip "examples/sweep.sh" "gnuplot not found"
   skip "four sweeps" "gnuplot not found"
   skip "sweep.png" "gnuplot not found"
+  skip "examples/frc.sh" "gnuplot not found"
+  skip "frc.png" "gnuplot not found"
   skip "examples/joints.sh" "gnuplot not found"
   skip "joints.png" "gnuplot not found"
+  AJ_BIN="$BIN" sh "$top_srcdir/examples/frc.sh" "$TMP/frc" 2> "$TMP/frc.err"
+  ok $(( $? || $(wc -c < "$TMP/frc.err") )) "examples/frc.sh runs without complaint"
+  sig=$(head -c 4 "$TMP/frc/frc.png" | od -An -c | tr -d ' ')
+  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/frc/frc.png")" -gt 20000 ] \
+    && [ "$(grep -c '^# branch = ' "$TMP/frc/frc.dat")" -ge 4 ]
+  ok $? "frc.png is a non-trivial PNG, of four branches or more"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/joints.sh" "$TMP/joints" 2> "$TMP/jt.err"
 fi
 # The worked joints' numbers, in hertz: the robot joint's tau is 0.5 s, so
