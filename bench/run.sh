@@ -4,7 +4,7 @@
 #   bench/run.sh            AJ_BIN: the tools' directory; N: grid side (100);
 #                           METHODS: which methods (integrate shooting auto hb);
 #                           WORKLOADS: which workloads (fig3b fig3d fig4a sweep40
-#                           threads memory)
+#                           branches threads memory)
 # For each workload and method it prints wall time, points per second, ODE
 # right-hand-side evaluations and periods per point, and the largest p2p
 # error against a tight-tolerance run (rtol 1e-12) of the same points, and
@@ -23,7 +23,7 @@ bin=${AJ_BIN:+$AJ_BIN/}
 N=${N:-100}
 ACC=${ACC:-1e-3}
 METHODS=${METHODS:-integrate shooting auto hb}   # a subset: METHODS=hb bench/run.sh
-WORKLOADS=${WORKLOADS:-fig3b fig3d fig4a sweep40 threads memory}
+WORKLOADS=${WORKLOADS:-fig3b fig3d fig4a sweep40 branches threads memory}
 wanted () { case " $WORKLOADS " in *" $1 "*) return 0;; esac; return 1; }
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/aj-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -84,6 +84,31 @@ for method in $METHODS; do
     !/^#/ { n++; d = $2 - $22; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++; p += $18 }
     END { printf "%-8s %-20s %7.2f %9.0f %9s %10.2f %11.2g %8d %6d %6d\n", "sweep40", m, t, n / t, "-", p / n, err, over, 0, 0 }'
 done
+fi
+
+# The branch diagram (aj-sweep --continue) of the default joint at a = 1
+# over f 1..40, every branch and event: the best wall time of 3, its rows
+# and events, and how far its events lie from a run at --accuracy 1e-8
+# (relative in f).
+if wanted branches; then
+  "${bin}aj-sweep" --quiet --continue --fmin 1 --fmax 40 --accuracy 1e-8 -o "$tmp/bref" 2> /dev/null
+  best=
+  for i in 1 2 3; do
+    t0=$(now)
+    "${bin}aj-sweep" --quiet --continue --fmin 1 --fmax 40 --accuracy "$ACC" -o "$tmp/brun" 2> /dev/null
+    t1=$(now)
+    t=$(echo "$t1 - $t0" | bc)
+    best=$(echo "$t $best" | awk '{ print ($2 == "" || $1 < $2) ? $1 : $2 }')
+  done
+  ev () { grep -v '^#' "$1" | awk 'NF && $NF != "-" { print $NF, $1 }'; }
+  ev "$tmp/brun" > "$tmp/bev"
+  ev "$tmp/bref" > "$tmp/bevref"
+  paste "$tmp/bev" "$tmp/bevref" | awk -v t="$best" -v rows="$(grep -v '^#' "$tmp/brun" | grep -c .)" \
+    -v branches="$(grep -c '^# branch = ' "$tmp/brun")" '
+    { list = list " " $1 " " $2; d = ($2 - $4) / $4; if (d < 0) d = -d; if (d > worst) worst = d
+      if ($1 != $3) bad = 1 }
+    END { printf "# branches: a = 1, f 1..40: %.3f s (best of 3), %d branches, %d rows, events%s; event f within %.2g of --accuracy 1e-8'"'"'s%s\n",
+                 t, branches, rows, list, worst, bad ? " (the events differ)" : "" }'
 fi
 
 # Threads: the same map on one and on two threads.

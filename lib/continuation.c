@@ -759,8 +759,10 @@ grow (aj_cont *c, state *a, state *st, int *grew)
           double zp[ZMAX], t[ZMAX];
           memcpy (zp, s[i]->z, (2 * h + 2) * sizeof *zp);
           memcpy (t, s[i]->t, (2 * h + 2) * sizeof *t);
-          /* (A keeps its measurement: only its BP test depends on the size) */
-          int status = correct (c, s[i], zp, t);
+          /* A, on the branch already (the new harmonics are below the
+             accuracy), needs only its tangent and BP test at the new size
+             (it keeps its measurement); ST is corrected */
+          int status = i == 0 ? AJ_OK : correct (c, s[i], zp, t);
           if (!status)
             status = tangent (c, s[i], t);
           if (status)
