@@ -123,15 +123,46 @@ void aj_params_default (aj_params *p);
    *bad_field (if BAD_FIELD is not NULL) set to the field's name. */
 int aj_params_check (const aj_params *p, const char **bad_field);
 
-/* Set or read a numeric field by its name (the field names above, plus
-   "eta_a" for both eta_fl and eta_ext and "lmin" for both L_min).  Angles
+/* Set or read a field by its name (aj_params_info's NUMBER, BOTH and CHOICE
+   entries: the field names above, "eta_a" for both eta_fl and eta_ext and
+   "lmin" for both L_min; a choice as the index of its name).  Angles
    (theta_rest, phase, joint_lo, joint_hi) are in radians here; joint_lo
    and joint_hi also accept -INFINITY and INFINITY (no stop), and
    aj_params_check requires joint_lo < joint_hi.  aj_params_set returns GSL_EDOM
    for a value out of the field's range (P unchanged) and GSL_EINVAL for an
-   unknown name. */
+   unknown name (or eta_eff, joint_range: see aj_param_kind). */
 int aj_params_set (aj_params *p, const char *name, double value);
 int aj_params_get (const aj_params *p, const char *name, double *value);
+
+/* The parameters as one table, for front ends (options, help texts):
+   aj_params_info (I) for I = 0, 1, ... until NULL, in the order a help
+   lists them.  A NUMBER is a double field; BOTH sets two of them (eta_a,
+   lmin); a CHOICE is an enumeration named by CHOICES; EFFECTIVE is eta_eff
+   (aj_params_set_eta_eff, no field); STOPS is joint_range, the fields
+   joint_lo and joint_hi (NUMBER entries without VALUE_NAME and HELP: they
+   have no setting of their own). */
+typedef enum
+{
+  AJ_PARAM_NUMBER, AJ_PARAM_BOTH, AJ_PARAM_CHOICE, AJ_PARAM_EFFECTIVE, AJ_PARAM_STOPS
+} aj_param_kind;
+/* What a parameter belongs to: the joint, the drive's kind and amplitude,
+   its frequency, its phase, the operating point, the regime thresholds. */
+typedef enum
+{
+  AJ_PARAM_JOINT, AJ_PARAM_DRIVE, AJ_PARAM_FREQ, AJ_PARAM_PHASE, AJ_PARAM_OPPOINT,
+  AJ_PARAM_REGIME
+} aj_param_group;
+typedef struct
+{
+  const char *name;           /* "eta_fl": aj_params_set's, the header's key */
+  aj_param_kind kind;
+  aj_param_group group;
+  int angle;                  /* radians here, degrees in headers ("_deg") */
+  const char *const *choices; /* a CHOICE's names, NULL-terminated */
+  const char *value_name;     /* for a usage line ("X", "DEG"); a CHOICE: NULL */
+  const char *help;           /* what it is, lines separated by '\n' */
+} aj_param_info;
+const aj_param_info *aj_params_info (size_t i);
 
 /* The range a field accepts, in words ("a finite number > 0"), or NULL for
    an unknown name. */

@@ -25,7 +25,8 @@ aj_name_lookup (const char *const names[], const char *name)
 }
 
 /* The ranges of asymjoint(7) section 1. */
-typedef enum { RANGE_ANY, RANGE_NONNEG, RANGE_POS, RANGE_UNIT, RANGE_STOP } range;
+typedef enum { RANGE_ANY, RANGE_NONNEG, RANGE_POS, RANGE_UNIT, RANGE_STOP,
+               RANGE_CHOICE } range;
 
 static const char *const range_words[] = {
   [RANGE_ANY] = "a finite number",
@@ -33,32 +34,87 @@ static const char *const range_words[] = {
   [RANGE_POS] = "a finite number > 0",
   [RANGE_UNIT] = "a number in [0, 1)",
   [RANGE_STOP] = "a number, or -inf or inf for no stop",
+  [RANGE_CHOICE] = "the index of one of its names",
 };
 
+/* The one list of the parameters: what aj_params_set/get/check/fprint
+   work from, and what aj_params_info shows front ends (options, help).
+   In the order a help text lists them; the header writes the numbers in
+   this order, then the choices, then the end stops. */
 typedef struct
 {
-  const char *name;
-  size_t offset;
+  aj_param_info info;
+  size_t offset;      /* NUMBER, CHOICE: the field */
   range range;
-  int angle;          /* radians inside, degrees in headers */
+  const char *first, *second;   /* BOTH, STOPS: the two fields */
 } field;
 
-#define F(name, range, angle) { #name, offsetof (aj_params, name), range, angle }
+#define AT(name) offsetof (aj_params, name)
+#define NUM(group, name, range, angle, value_name, help) \
+  { { #name, AJ_PARAM_NUMBER, group, angle, NULL, value_name, help }, AT (name), range, NULL, NULL }
+#define BOTH(name, first, second, value_name, help) \
+  { { #name, AJ_PARAM_BOTH, AJ_PARAM_JOINT, 0, NULL, value_name, help }, 0, RANGE_ANY, \
+    #first, #second }
+#define CHOICE(group, name, names, help) \
+  { { #name, AJ_PARAM_CHOICE, group, 0, names, NULL, help }, AT (name), RANGE_CHOICE, NULL, NULL }
+#define J AJ_PARAM_JOINT
 static const field fields[] = {
-  F (eta_fl, RANGE_NONNEG, 0), F (eta_ext, RANGE_NONNEG, 0),
-  F (eta_p, RANGE_NONNEG, 0), F (mu_j, RANGE_NONNEG, 0),
-  F (mu_m, RANGE_POS, 0), F (gamma, RANGE_NONNEG, 0),
-  F (inertia, RANGE_POS, 0), F (lmin_fl, RANGE_UNIT, 0),
-  F (lmin_ext, RANGE_UNIT, 0), F (theta_rest, RANGE_ANY, 1),
-  F (stop_stiffness, RANGE_POS, 0), F (stop_damping, RANGE_NONNEG, 0),
-  /* one header line for both: joint_range_deg (aj_params_fprint) */
-  F (joint_lo, RANGE_STOP, 1), F (joint_hi, RANGE_STOP, 1),
-  F (amplitude, RANGE_NONNEG, 0), F (freq, RANGE_POS, 0),
-  F (phase, RANGE_ANY, 1), F (op_fl, RANGE_ANY, 0), F (op_ext, RANGE_ANY, 0),
-  F (pass_db, RANGE_ANY, 0), F (stop_db, RANGE_ANY, 0),
+  BOTH (eta_a, eta_fl, eta_ext, "X", "both muscles' stiffness-to-damping ratio"),
+  NUM (J, eta_fl, RANGE_NONNEG, 0, "X", "flexor's eta_a"),
+  NUM (J, eta_ext, RANGE_NONNEG, 0, "X", "extensor's eta_a"),
+  { { "eta_eff", AJ_PARAM_EFFECTIVE, J, 0, NULL, "X",
+      "fixed total capacity: eta_fl = eta_ext = 2X/(1+mu_m)" }, 0, RANGE_NONNEG, NULL, NULL },
+  NUM (J, eta_p, RANGE_NONNEG, 0, "X", "passive stiffness-to-damping ratio"),
+  NUM (J, mu_j, RANGE_NONNEG, 0, "X", "active-to-passive torque ratio"),
+  NUM (J, mu_m, RANGE_POS, 0, "X", "extensor-to-flexor strength ratio, > 0"),
+  NUM (J, gamma, RANGE_NONNEG, 0, "X", "load"),
+  NUM (J, inertia, RANGE_POS, 0, "X", "moment of inertia J, > 0"),
+  BOTH (lmin, lmin_fl, lmin_ext, "X", "both muscles' length at full activation, [0, 1)"),
+  NUM (J, lmin_fl, RANGE_UNIT, 0, "X", "flexor's L_min"),
+  NUM (J, lmin_ext, RANGE_UNIT, 0, "X", "extensor's L_min"),
+  NUM (J, theta_rest, RANGE_ANY, 1, "DEG", "rest angle in degrees"),
+  CHOICE (J, geometry, aj_geometry_names, "muscle lengths"),
+  CHOICE (J, gating, aj_gating_names, "sigma(A) factor on force"),
+  CHOICE (J, gravity, aj_gravity_names, "load gamma sin(theta - theta_rest)"),
+  /* the drive's help explains the step, which only time series take */
+  CHOICE (AJ_PARAM_DRIVE, drive, aj_drive_names,
+          "step: from t = 0 the extensor at op-ext + A and the\n"
+          "flexor at op-fl - A (the alternating drive's s = 1)"),
+  CHOICE (J, muscle_force, aj_muscle_force_names,
+          "tension: muscles only pull, F <- min(F, 0)\n(signed: as Eq. 4, they may push)"),
+  { { "joint_range", AJ_PARAM_STOPS, J, 1, NULL, "LO:HI|none",
+      "end stops at absolute angles LO < HI,\n"
+      "degrees: a penalty spring and a one-way damper" }, 0, RANGE_STOP, "joint_lo", "joint_hi" },
+  NUM (J, joint_lo, RANGE_STOP, 1, NULL, NULL),     /* set as joint_range */
+  NUM (J, joint_hi, RANGE_STOP, 1, NULL, NULL),
+  NUM (J, stop_stiffness, RANGE_POS, 0, "K", "end-stop stiffness k_s, > 0"),
+  NUM (J, stop_damping, RANGE_NONNEG, 0, "Z", "end-stop damping ratio zeta_s, >= 0: c_s =\n"
+       "2 Z sqrt(k_s J), only while moving deeper"),
+  NUM (AJ_PARAM_DRIVE, amplitude, RANGE_NONNEG, 0, "A", "activation amplitude, >= 0"),
+  NUM (AJ_PARAM_FREQ, freq, RANGE_POS, 0, "F", "frequency, cycles per unit time, > 0"),
+  NUM (AJ_PARAM_PHASE, phase, RANGE_ANY, 1, "DEG", "drive phase: s = sin(2 pi F t + phase)"),
+  NUM (AJ_PARAM_OPPOINT, op_fl, RANGE_ANY, 0, "A", "operating-point flexor activation"),
+  NUM (AJ_PARAM_OPPOINT, op_ext, RANGE_ANY, 0, "A", "operating-point extensor activation"),
+  NUM (AJ_PARAM_REGIME, pass_db, RANGE_ANY, 0, "DB", "regime I when rho >= DB"),
+  NUM (AJ_PARAM_REGIME, stop_db, RANGE_ANY, 0, "DB", "regime III when rho <= DB"),
 };
-#undef F
+#undef J
+#undef CHOICE
+#undef BOTH
+#undef NUM
+#undef AT
 #define NFIELDS (sizeof fields / sizeof fields[0])
+
+/* The choices are read and written as int through their offset. */
+_Static_assert (sizeof (aj_geometry) == sizeof (int) && sizeof (aj_gating) == sizeof (int)
+                && sizeof (aj_gravity) == sizeof (int) && sizeof (aj_drive_kind) == sizeof (int)
+                && sizeof (aj_muscle_force) == sizeof (int), "enumerations are ints");
+
+const aj_param_info *
+aj_params_info (size_t i)
+{
+  return i < NFIELDS ? &fields[i].info : NULL;
+}
 
 void
 aj_params_default (aj_params *p)
@@ -98,13 +154,38 @@ slot (aj_params *p, const field *f)
   return (double *) ((char *) p + f->offset);
 }
 
+static int *
+choice_slot (aj_params *p, const field *f)
+{
+  return (int *) ((char *) p + f->offset);
+}
+
+/* The number of names of a choice. */
+static int
+nchoices (const field *f)
+{
+  int n = 0;
+  while (f->info.choices[n] != NULL)
+    n++;
+  return n;
+}
+
 static const field *
 find (const char *name)
 {
   for (size_t i = 0; i < NFIELDS; i++)
-    if (strcmp (fields[i].name, name) == 0)
+    if (strcmp (fields[i].info.name, name) == 0)
       return &fields[i];
   return NULL;
+}
+
+/* A field's value is in its range (a choice: one of its names). */
+static int
+field_ok (const aj_params *p, const field *f)
+{
+  if (f->info.kind == AJ_PARAM_CHOICE)
+    return (unsigned) *choice_slot ((aj_params *) p, f) < (unsigned) nchoices (f);
+  return f->info.kind != AJ_PARAM_NUMBER || in_range (f->range, *slot ((aj_params *) p, f));
 }
 
 int
@@ -112,8 +193,8 @@ aj_params_check (const aj_params *p, const char **bad_field)
 {
   const char *bad = NULL;
   for (size_t i = 0; i < NFIELDS && bad == NULL; i++)
-    if (!in_range (fields[i].range, *slot ((aj_params *) p, &fields[i])))
-      bad = fields[i].name;
+    if (!field_ok (p, &fields[i]))
+      bad = fields[i].info.name;
   if (bad == NULL && !(p->stop_db < p->pass_db))
     bad = "stop_db";
   /* lo < hi; a side is absent only as -inf below or inf above */
@@ -121,16 +202,6 @@ aj_params_check (const aj_params *p, const char **bad_field)
     bad = "joint_lo";
   if (bad == NULL && !(p->joint_hi > -INFINITY))
     bad = "joint_hi";
-  if (bad == NULL && (unsigned) p->muscle_force > AJ_MUSCLE_TENSION)
-    bad = "muscle_force";
-  if (bad == NULL && (unsigned) p->geometry > AJ_GEOMETRY_PRINTED)
-    bad = "geometry";
-  if (bad == NULL && (unsigned) p->gating > AJ_GATING_ACTIVATION)
-    bad = "gating";
-  if (bad == NULL && (unsigned) p->gravity > AJ_GRAVITY_PRINTED)
-    bad = "gravity";
-  if (bad == NULL && (unsigned) p->drive > AJ_DRIVE_STEP)
-    bad = "drive";
   if (bad_field != NULL)
     *bad_field = bad;
   if (bad != NULL)
@@ -138,31 +209,24 @@ aj_params_check (const aj_params *p, const char **bad_field)
   return AJ_OK;
 }
 
-/* The two names that set a pair of fields at once. */
-static int
-pair_of (const char *name, const char **first, const char **second)
-{
-  if (strcmp (name, "eta_a") == 0)
-    *first = "eta_fl", *second = "eta_ext";
-  else if (strcmp (name, "lmin") == 0)
-    *first = "lmin_fl", *second = "lmin_ext";
-  else
-    return 0;
-  return 1;
-}
-
 int
 aj_params_set (aj_params *p, const char *name, double value)
 {
-  const char *a, *b;
-  if (pair_of (name, &a, &b))
-    {
-      int status = aj_params_set (p, a, value);
-      return status ? status : aj_params_set (p, b, value);
-    }
   const field *f = find (name);
-  if (f == NULL)
+  if (f != NULL && f->info.kind == AJ_PARAM_BOTH)
+    {
+      int status = aj_params_set (p, f->first, value);
+      return status ? status : aj_params_set (p, f->second, value);
+    }
+  if (f == NULL || (f->info.kind != AJ_PARAM_NUMBER && f->info.kind != AJ_PARAM_CHOICE))
     AJ_FAIL (GSL_EINVAL);
+  if (f->info.kind == AJ_PARAM_CHOICE)
+    {
+      if (!(value >= 0 && value < nchoices (f) && value == floor (value)))
+        AJ_FAIL (GSL_EDOM);
+      *choice_slot (p, f) = (int) value;
+      return AJ_OK;
+    }
   if (!in_range (f->range, value))
     AJ_FAIL (GSL_EDOM);
   *slot (p, f) = value;
@@ -172,19 +236,24 @@ aj_params_set (aj_params *p, const char *name, double value)
 int
 aj_params_get (const aj_params *p, const char *name, double *value)
 {
-  const char *a, *b;
-  const field *f = find (pair_of (name, &a, &b) ? a : name);
-  if (f == NULL)
+  const field *f = find (name);
+  if (f != NULL && f->info.kind == AJ_PARAM_BOTH)
+    f = find (f->first);
+  if (f == NULL || (f->info.kind != AJ_PARAM_NUMBER && f->info.kind != AJ_PARAM_CHOICE))
     AJ_FAIL (GSL_EINVAL);
-  *value = *slot ((aj_params *) p, f);
+  if (f->info.kind == AJ_PARAM_CHOICE)
+    *value = *choice_slot ((aj_params *) p, f);
+  else
+    *value = *slot ((aj_params *) p, f);
   return AJ_OK;
 }
 
 const char *
 aj_params_expect (const char *name)
 {
-  const char *a, *b;
-  const field *f = find (pair_of (name, &a, &b) ? a : name);
+  const field *f = find (name);
+  if (f != NULL && f->info.kind == AJ_PARAM_BOTH)
+    f = find (f->first);
   return f ? range_words[f->range] : NULL;
 }
 
@@ -217,17 +286,19 @@ aj_params_fprint (FILE *out, const aj_params *p)
 {
   for (size_t i = 0; i < NFIELDS; i++)
     {
-      double v = *slot ((aj_params *) p, &fields[i]);
-      if (fields[i].range == RANGE_STOP)
-        continue;
-      fprintf (out, "# %s%s = ", fields[i].name, fields[i].angle ? "_deg" : "");
-      aj_fprint_exact (out, fields[i].angle ? v * 180 / AJ_PI : v);
+      const field *f = &fields[i];
+      if (f->info.kind != AJ_PARAM_NUMBER || f->range == RANGE_STOP)
+        continue;               /* the stops: one line, below */
+      double v = *slot ((aj_params *) p, f);
+      fprintf (out, "# %s%s = ", f->info.name, f->info.angle ? "_deg" : "");
+      aj_fprint_exact (out, f->info.angle ? v * 180 / AJ_PI : v);
       fputc ('\n', out);
     }
-  fprintf (out, "# geometry = %s\n# gating = %s\n# gravity = %s\n# drive = %s\n",
-           aj_geometry_names[p->geometry], aj_gating_names[p->gating],
-           aj_gravity_names[p->gravity], aj_drive_names[p->drive]);
-  fprintf (out, "# muscle_force = %s\n# joint_range_deg = ", aj_muscle_force_names[p->muscle_force]);
+  for (size_t i = 0; i < NFIELDS; i++)
+    if (fields[i].info.kind == AJ_PARAM_CHOICE)
+      fprintf (out, "# %s = %s\n", fields[i].info.name,
+               fields[i].info.choices[*choice_slot ((aj_params *) p, &fields[i])]);
+  fputs ("# joint_range_deg = ", out);
   if (isinf (p->joint_lo) && isinf (p->joint_hi))
     fputs ("none", out);
   else
