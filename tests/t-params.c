@@ -93,13 +93,94 @@ host_locale (void)
     }
 }
 
+/* The parameter table (aj_params_info) against the struct and the header:
+   every setting is reached by its name, and every header line is a setting
+   of the table. */
+static void
+table_checks (void)
+{
+  aj_params p, q;
+  const aj_param_info *info;
+  size_t n = 0, numbers = 0, choices = 0, unique = 1, reach = 1, helped = 1;
+  aj_params_default (&p);
+  for (; (info = aj_params_info (n)) != NULL; n++)
+    {
+      for (size_t k = 0; k < n; k++)
+        unique &= strcmp (aj_params_info (k)->name, info->name) != 0;
+      /* a setting that is shown has a help text and, but for a choice, a value name */
+      helped &= info->help == NULL || (info->help[0] != '\0'
+                                        && (info->kind == AJ_PARAM_CHOICE) == (info->value_name == NULL));
+      double v;
+      q = p;
+      if (info->kind == AJ_PARAM_NUMBER && info->help != NULL)
+        {
+          numbers++;
+          /* a value in every range: 0.25 (then read back through get) */
+          reach &= aj_params_set (&q, info->name, 0.25) == AJ_OK
+                   && aj_params_get (&q, info->name, &v) == AJ_OK && v == 0.25
+                   && memcmp (&q, &p, sizeof q) != 0;
+        }
+      else if (info->kind == AJ_PARAM_CHOICE)
+        {
+          choices++;
+          int last = 0;
+          while (info->choices[last + 1])
+            last++;
+          reach &= aj_params_set (&q, info->name, last) == AJ_OK
+                   && aj_params_get (&q, info->name, &v) == AJ_OK && v == last
+                   && aj_params_set (&q, info->name, last + 1) == GSL_EDOM
+                   && aj_params_set (&q, info->name, 0.5) == GSL_EDOM;
+        }
+      else if (info->kind == AJ_PARAM_EFFECTIVE || info->kind == AJ_PARAM_STOPS)
+        reach &= aj_params_set (&q, info->name, 1) == GSL_EINVAL;
+    }
+  ok (n > 0 && unique, "%zu table entries, each its own name", n);
+  ok (helped, "every shown setting has a help text; value names but for choices");
+  ok (reach, "every number and choice is set and read by its name, a choice by index");
+  q = p;
+  ok (aj_params_set (&q, "eta_a", 7) == AJ_OK && q.eta_fl == 7 && q.eta_ext == 7
+      && aj_params_set (&q, "lmin", 0.3) == AJ_OK && q.lmin_fl == 0.3 && q.lmin_ext == 0.3,
+      "the pair names set both fields");
+  q = p;
+  ok (aj_params_set (&q, "geometry", AJ_GEOMETRY_PRINTED) == AJ_OK
+      && q.geometry == AJ_GEOMETRY_PRINTED && aj_params_set (&q, "drive", AJ_DRIVE_STEP) == AJ_OK
+      && q.drive == AJ_DRIVE_STEP, "a choice's index is its enumeration value");
+  /* The header: one line a number (angles as _deg), a choice, the stops. */
+  char line[256], key[128];
+  size_t lines = 0, known = 1;
+  FILE *f = tmpfile ();
+  aj_params_fprint (f, &p);
+  rewind (f);
+  while (fgets (line, sizeof line, f) && sscanf (line, "# %127s =", key) == 1)
+    {
+      size_t len = strlen (key);
+      const aj_param_info *found = NULL;
+      int deg = len > 4 && strcmp (key + len - 4, "_deg") == 0;
+      if (deg)
+        key[len - 4] = '\0';
+      for (size_t k = 0; (info = aj_params_info (k)) != NULL; k++)
+        if (strcmp (info->name, key) == 0)
+          found = info;
+      known &= found != NULL && deg == (found->angle != 0);
+      lines++;
+    }
+  fclose (f);
+  ok (known, "every header key is a table entry, _deg exactly for the angles");
+  ok (lines == numbers + choices + 1, "the header: %zu numbers, %zu choices and the stops "
+      "(%zu lines)", numbers, choices, lines);
+  q = p;
+  ok (aj_params_set (&q, "joint_lo", -1) == AJ_OK && q.joint_lo == -1
+      && aj_params_expect ("joint_range") != NULL && aj_params_expect ("nonesuch") == NULL,
+      "the stops' fields are set by name; joint_range has a range in words");
+}
+
 int
 main (void)
 {
   aj_params p;
   const char *bad = "unset";
   double v;
-  plan (46);
+  plan (54);
 
   aj_params_default (&p);
   ok (aj_params_check (&p, &bad) == AJ_OK && bad == NULL, "defaults pass the check");
@@ -218,6 +299,8 @@ main (void)
     fclose (f);
     ok (seen == 2, "stops printed in degrees as LO:HI, tension by name");
   }
+
+  table_checks ();
 
   ok (strcmp (aj_strerror (AJ_ENOEQUIL), aj_strerror (AJ_ENOTSTABLE)) != 0
       && strcmp (aj_strerror (AJ_ESYNTAX), aj_strerror (GSL_EDOM)) != 0,
