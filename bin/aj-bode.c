@@ -17,32 +17,29 @@ static const char *const input_names[] = { "drive", "fl", "ext", NULL };
 
 static struct aj_cli cli;
 
+/* --help's own part (the common options follow: aj_cli_options). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
-  printf ("Usage: %s [OPTION]...\n"
-          "Frequency response of the joint linearised about its operating point,\n"
-          "one row per frequency: freq mag mag_db phase_deg rho_db regime\n"
-          "lin_p2p_deg.  Frequencies are in cycles per unit (dimensionless) time.\n"
-          "mag is |theta_1|/a in rad per unit activation for the drive, or |H_i|\n"
-          "for --input fl|ext; phase_deg is relative to sin(2 pi f t + phase) and\n"
-          "continuous along the sweep; rho_db, regime and lin_p2p_deg always\n"
-          "describe the drive (all its harmonics).\n\n"
-          "Sweep:\n"
-          "      --fmin F         lowest frequency (default: where the magnitude is\n"
-          "                       still within 0.1 %% of its DC value, or a decade\n"
-          "                       below the slowest pole if that is lower)\n"
-          "      --fmax F         highest frequency (default: a decade above the\n"
-          "                       fastest pole)\n"
-          "      --points N       exactly N log-spaced points, inclusive; 1 evaluates\n"
-          "                       --fmin alone.  Without --fmin, --fmax and --points:\n"
-          "                       200, and up to %d more across a resonance peak\n"
-          "      --input drive|fl|ext   transfer function to report (drive)\n\n",
-          cli.prog, RESONANCE_POINTS + 1);
-  aj_cli_help (&cli, stdout);
-  aj_cli_exit (AJ_EXIT_OK);
+  fprintf (out, "Usage: %s [OPTION]...\n"
+                "Frequency response of the joint linearised about its operating point,\n"
+                "one row per frequency: freq mag mag_db phase_deg rho_db regime\n"
+                "lin_p2p_deg.  Frequencies are in cycles per unit (dimensionless) time.\n"
+                "mag is |theta_1|/a in rad per unit activation for the drive, or |H_i|\n"
+                "for --input fl|ext; phase_deg is relative to sin(2 pi f t + phase) and\n"
+                "continuous along the sweep; rho_db, regime and lin_p2p_deg always\n"
+                "describe the drive (all its harmonics).\n\n"
+                "Sweep:\n"
+                "      --fmin F         lowest frequency (default: where the magnitude is\n"
+                "                       still within 0.1 %% of its DC value, or a decade\n"
+                "                       below the slowest pole if that is lower)\n"
+                "      --fmax F         highest frequency (default: a decade above the\n"
+                "                       fastest pole)\n"
+                "      --points N       exactly N log-spaced points, inclusive; 1 evaluates\n"
+                "                       --fmin alone.  Without --fmin, --fmax and --points:\n"
+                "                       200, and up to %d more across a resonance peak\n"
+                "      --input drive|fl|ext   transfer function to report (drive)\n\n",
+                cli.prog, RESONANCE_POINTS + 1);
 }
 
 static int
@@ -145,7 +142,7 @@ main (int argc, char **argv)
   };
   aj_cli_init (&cli, "aj-bode");
   cli.keys = result_keys;
-  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
   aj_cli_ready (&cli, argc, argv);
 
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);

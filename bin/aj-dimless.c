@@ -34,23 +34,22 @@ rod_moment (const aj_joint *joint)
   return aj_joint_moment (&rod);
 }
 
+/* --help, all of it (cli.help_complete). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
   aj_joint j;
   aj_joint_default (&j);
-  printf ("Usage: %s [OPTION]...\n"
-          "Turn a physical joint (SI units) into the model's dimensionless groups\n"
-          "and print them as 'key value' lines: eta_fl eta_ext eta_p mu_j mu_m gamma\n"
-          "inertia lmin_fl lmin_ext tau_s.  With --params-out FILE, write them to\n"
-          "FILE as a parameter file for the other tools' --params:\n"
-          "  %s --mass 0.3 --params-out j.par && aj-bode --params j.par\n"
-          "(a bad input writes no FILE and exits 2, so '&&' stops there).\n"
-          "Every value has a default (a knee-like joint, see aj-dimless(1)), so\n"
-          "give only what you know.\n\n"
-          "Joint (defaults in parentheses):\n", cli.prog, cli.prog);
+  fprintf (out, "Usage: %s [OPTION]...\n"
+                "Turn a physical joint (SI units) into the model's dimensionless groups\n"
+                "and print them as 'key value' lines: eta_fl eta_ext eta_p mu_j mu_m gamma\n"
+                "inertia lmin_fl lmin_ext tau_s.  With --params-out FILE, write them to\n"
+                "FILE as a parameter file for the other tools' --params:\n"
+                "  %s --mass 0.3 --params-out j.par && aj-bode --params j.par\n"
+                "(a bad input writes no FILE and exits 2, so '&&' stops there).\n"
+                "Every value has a default (a knee-like joint, see aj-dimless(1)), so\n"
+                "give only what you know.\n\n"
+                "Joint (defaults in parentheses):\n", cli.prog, cli.prog);
   for (size_t i = 0; i < aj_joint_nfields (); i++)
     {
       const char *name, *unit, *meaning;
@@ -63,30 +62,29 @@ usage (int status)
         snprintf (def, sizeof def, "m l^2/3");
       else
         snprintf (def, sizeof def, "%g", v);
-      printf ("      %-16s %s, %s (%s)\n", opt, meaning, unit, def);
+      fprintf (out, "      %-16s %s, %s (%s)\n", opt, meaning, unit, def);
     }
-  printf ("      --kappa-max, --beta-max, --f-max, --l0, --l-min X\n"
-          "                       set the flexor's and the extensor's value at once\n\n"
-          "Output:\n"
-          "      --mu-j-basis sum|flexor   mu_j from both muscles' torque scales (sum,\n"
-          "                       the paper's definition) or the flexor's alone (the\n"
-          "                       one that makes the model's torque the SI torque)\n"
-          "      --params-out FILE   write the groups to FILE as 'key = value' lines\n"
-          "                       (replaced only when the run succeeds)\n"
-          "      --opts           print the groups as options of the other tools, on\n"
-          "                       one line (in $(...) a failure goes unseen: prefer\n"
-          "                       --params-out)\n"
-          "      --params FILE    inputs from FILE, 'key = value' lines as this\n"
-          "                       tool's header writes them; options after it win\n"
-          "  -o, --output FILE    write to FILE (replaced only when the run succeeds;\n"
+  fprintf (out, "      --kappa-max, --beta-max, --f-max, --l0, --l-min X\n"
+                "                       set the flexor's and the extensor's value at once\n\n"
+                "Output:\n"
+                "      --mu-j-basis sum|flexor   mu_j from both muscles' torque scales (sum,\n"
+                "                       the paper's definition) or the flexor's alone (the\n"
+                "                       one that makes the model's torque the SI torque)\n"
+                "      --params-out FILE   write the groups to FILE as 'key = value' lines\n"
+                "                       (replaced only when the run succeeds)\n"
+                "      --opts           print the groups as options of the other tools, on\n"
+                "                       one line (in $(...) a failure goes unseen: prefer\n"
+                "                       --params-out)\n"
+                "      --params FILE    inputs from FILE, 'key = value' lines as this\n"
+                "                       tool's header writes them; options after it win\n"
+                "  -o, --output FILE    write to FILE (replaced only when the run succeeds;\n"
 "                       a device or FIFO is written in place, a symlink\n"
 "                       followed)\n"
-          "      --json           one JSON object: the tool, its version, every input\n"
-          "                       (SI, units dropped) and every group\n"
-          "      --help           this help\n"
-          "      --version        version\n"
-          "Exit status: 0 ok, 2 usage or bad value.\n");
-  aj_cli_exit (AJ_EXIT_OK);
+                "      --json           one JSON object: the tool, its version, every input\n"
+                "                       (SI, units dropped) and every group\n"
+                "      --help           this help\n"
+                "      --version        version\n"
+                "Exit status: 0 ok, 2 usage or bad value.\n");
 }
 
 static char names[32][40], both_names[8][40];
@@ -165,7 +163,8 @@ main (int argc, char **argv)
 
   aj_joint_default (&j);
   aj_cli_init (&cli, "aj-dimless");
-  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  cli.help_complete = 1;
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
   if (cli.json && (opts || params_out))
     aj_cli_usage_error (&cli, "--json writes the key-value output, not %s",
                         opts ? "--opts" : "--params-out");

@@ -12,34 +12,31 @@
 
 static struct aj_cli cli;
 
+/* --help's own part (the common options follow: aj_cli_options). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
-  printf ("Usage: %s [OPTION]...\n"
-          "Linearise the joint about its operating point (the stable equilibrium\n"
-          "at constant activations --op-fl, --op-ext nearest the rest angle) and\n"
-          "print its summary as 'key value' lines: theta_star_deg k c b_fl b_ext\n"
-          "pole1_re pole1_im pole2_re pole2_im wn zeta dc_gain bandwidth\n"
-          "resonance_freq resonance_peak p_rigid_deg mag phase_deg lin_p2p_deg\n"
-          "rho_db regime regime_name fn mag_deg dc_gain_deg resonance_peak_deg\n"
-          "b_drive overshoot peak_time rise_time settling_time.  wn is in rad per\n"
-          "unit time, fn = wn / 2 pi, bandwidth and resonance_freq in cycles per\n"
-          "unit time; mag, dc_gain and resonance_peak in rad per unit activation\n"
-          "(the _deg keys in degrees); mag, phase_deg, lin_p2p_deg, rho_db and\n"
-          "regime are at --freq under the --drive; the step keys describe the\n"
-          "response to a step of any one input (overshoot in percent, times in\n"
-          "the model's unit).  The '# units:' header line names every key's unit.\n\n"
-          "Export (instead of the summary):\n"
-          "      --export octave|python|ss   the 2-state model about the operating\n"
-          "                       point, x = [theta - theta*; omega] (rad, rad per\n"
-          "                       unit time), inputs [u_fl; u_ext; drive], output\n"
-          "                       theta - theta* (rad): an Octave/MATLAB script\n"
-          "                       (control package), a python-control script, or\n"
-          "                       the plain matrices A, B, C, D\n\n", cli.prog);
-  aj_cli_help (&cli, stdout);
-  aj_cli_exit (AJ_EXIT_OK);
+  fprintf (out, "Usage: %s [OPTION]...\n"
+                "Linearise the joint about its operating point (the stable equilibrium\n"
+                "at constant activations --op-fl, --op-ext nearest the rest angle) and\n"
+                "print its summary as 'key value' lines: theta_star_deg k c b_fl b_ext\n"
+                "pole1_re pole1_im pole2_re pole2_im wn zeta dc_gain bandwidth\n"
+                "resonance_freq resonance_peak p_rigid_deg mag phase_deg lin_p2p_deg\n"
+                "rho_db regime regime_name fn mag_deg dc_gain_deg resonance_peak_deg\n"
+                "b_drive overshoot peak_time rise_time settling_time.  wn is in rad per\n"
+                "unit time, fn = wn / 2 pi, bandwidth and resonance_freq in cycles per\n"
+                "unit time; mag, dc_gain and resonance_peak in rad per unit activation\n"
+                "(the _deg keys in degrees); mag, phase_deg, lin_p2p_deg, rho_db and\n"
+                "regime are at --freq under the --drive; the step keys describe the\n"
+                "response to a step of any one input (overshoot in percent, times in\n"
+                "the model's unit).  The '# units:' header line names every key's unit.\n\n"
+                "Export (instead of the summary):\n"
+                "      --export octave|python|ss   the 2-state model about the operating\n"
+                "                       point, x = [theta - theta*; omega] (rad, rad per\n"
+                "                       unit time), inputs [u_fl; u_ext; drive], output\n"
+                "                       theta - theta* (rad): an Octave/MATLAB script\n"
+                "                       (control package), a python-control script, or\n"
+                "                       the plain matrices A, B, C, D\n\n", cli.prog);
 }
 
 /* The keys, in order, for the '# units:' line. */
@@ -139,7 +136,7 @@ main (int argc, char **argv)
   };
   aj_cli_init (&cli, "aj-linear");
   cli.keys = result_keys;
-  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
   if (export != EXPORT_NONE && cli.json)
     aj_cli_usage_error (&cli, "--export writes a script or matrices, not JSON");
   if (export != EXPORT_NONE && cli.csv)

@@ -18,55 +18,51 @@ enum { OPT_X = AJ_CLI_TOOL, OPT_Y, OPT_METRIC, OPT_THREADS, OPT_START, OPT_SHARD
 
 static struct aj_cli cli;
 
+/* --help's own part (the common options follow: aj_cli_options). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
-  printf ("Usage: %s --x NAME:MIN:MAX:N[:log|lin] --y NAME:MIN:MAX:N[:log|lin] [OPTION]...\n"
-          "  or:  %s --merge [-o FILE] SHARD...\n"
-          "Evaluate metrics at every point of a 2-D parameter grid and print them\n"
-          "in gnuplot's grid format: columns named after the two axes, then one\n"
-          "per metric; x varies fastest and a blank line ends each run of x.\n"
-          "Points run in parallel (OpenMP); rows are written in order as soon as\n"
-          "they are complete.  A failed point is written as nan and reported on\n"
-          "stderr.\n\n"
-          "Grid:\n"
-          "      --x SPEC, --y SPEC   axes: NAME one of eta_a eta_fl eta_ext eta_eff\n"
-          "                       eta_p mu_j mu_m gamma inertia lmin freq amplitude;\n"
-          "                       N points, log-spaced (default) or lin; a log axis\n"
-          "                       needs MIN > 0\n"
-          "      --metric LIST    comma list of p2p bias amp1 phase1 thd ext fl\n"
-          "                       nl_ratio relax lin_p2p rho regime floquet periods\n"
-          "                       evals (p2p); columns p2p_deg bias_deg amp1_deg\n"
-          "                       phase1_deg thd ext_deg fl_deg nl_ratio relax\n"
-          "                       lin_p2p_deg rho_db regime floquet periods evals\n"
-          "                       (periods, evals: the cost of the steady state);\n"
-          "                       the linear summary (as aj-linear): wn zeta dc_gain\n"
-          "                       bandwidth resonance_freq resonance_peak overshoot\n"
-          "                       settling_time, columns wn zeta dc_gain_deg\n"
-          "                       bandwidth resonance_freq resonance_peak_deg\n"
-          "                       overshoot settling_time\n"
-          "      --threads N      threads, 1 to 4096, or 0 for as many as OpenMP\n"
-          "                       offers (OMP_NUM_THREADS, else the cores),\n"
-          "                       capped at 4096 too (0)\n"
-          "      --start orbit|rest   start each steady state on the linear orbit\n"
-          "                       (orbit) or at rest at theta* (rest)\n"
-          "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
-          "unless --mu-j is given or mu_j is an axis).\n\n"
-          "Splitting a study:\n"
-          "      --shard K/N      compute only rows K, K+N, K+2N, ... of the grid\n"
-          "                       (1 <= K <= N), for a job array or GNU parallel\n"
-          "      --merge SHARD... join the N shard files of one run (any order)\n"
-          "                       into the grid a single run writes, byte for\n"
-          "                       byte; refuses shards of different runs, a\n"
-          "                       missing or an incomplete shard\n"
-          "Under mpirun (when built with MPI), rank 0 hands rows out to the other\n"
-          "ranks as they finish and writes the output a single run writes.\n\n",
-          cli.prog, cli.prog);
-  aj_cli_help_records (stdout);
-  aj_cli_help (&cli, stdout);
-  aj_cli_exit (AJ_EXIT_OK);
+  fprintf (out, "Usage: %s --x NAME:MIN:MAX:N[:log|lin] --y NAME:MIN:MAX:N[:log|lin] [OPTION]...\n"
+                "  or:  %s --merge [-o FILE] SHARD...\n"
+                "Evaluate metrics at every point of a 2-D parameter grid and print them\n"
+                "in gnuplot's grid format: columns named after the two axes, then one\n"
+                "per metric; x varies fastest and a blank line ends each run of x.\n"
+                "Points run in parallel (OpenMP); rows are written in order as soon as\n"
+                "they are complete.  A failed point is written as nan and reported on\n"
+                "stderr.\n\n"
+                "Grid:\n"
+                "      --x SPEC, --y SPEC   axes: NAME one of eta_a eta_fl eta_ext eta_eff\n"
+                "                       eta_p mu_j mu_m gamma inertia lmin freq amplitude;\n"
+                "                       N points, log-spaced (default) or lin; a log axis\n"
+                "                       needs MIN > 0\n"
+                "      --metric LIST    comma list of p2p bias amp1 phase1 thd ext fl\n"
+                "                       nl_ratio relax lin_p2p rho regime floquet periods\n"
+                "                       evals (p2p); columns p2p_deg bias_deg amp1_deg\n"
+                "                       phase1_deg thd ext_deg fl_deg nl_ratio relax\n"
+                "                       lin_p2p_deg rho_db regime floquet periods evals\n"
+                "                       (periods, evals: the cost of the steady state);\n"
+                "                       the linear summary (as aj-linear): wn zeta dc_gain\n"
+                "                       bandwidth resonance_freq resonance_peak overshoot\n"
+                "                       settling_time, columns wn zeta dc_gain_deg\n"
+                "                       bandwidth resonance_freq resonance_peak_deg\n"
+                "                       overshoot settling_time\n"
+                "      --threads N      threads, 1 to 4096, or 0 for as many as OpenMP\n"
+                "                       offers (OMP_NUM_THREADS, else the cores),\n"
+                "                       capped at 4096 too (0)\n"
+                "      --start orbit|rest   start each steady state on the linear orbit\n"
+                "                       (orbit) or at rest at theta* (rest)\n"
+                "The relax metric relaxes each point as aj-relax does (mu_j = 0 there\n"
+                "unless --mu-j is given or mu_j is an axis).\n\n"
+                "Splitting a study:\n"
+                "      --shard K/N      compute only rows K, K+N, K+2N, ... of the grid\n"
+                "                       (1 <= K <= N), for a job array or GNU parallel\n"
+                "      --merge SHARD... join the N shard files of one run (any order)\n"
+                "                       into the grid a single run writes, byte for\n"
+                "                       byte; refuses shards of different runs, a\n"
+                "                       missing or an incomplete shard\n"
+                "Under mpirun (when built with MPI), rank 0 hands rows out to the other\n"
+                "ranks as they finish and writes the output a single run writes.\n\n",
+                cli.prog, cli.prog);
 }
 
 static void
@@ -216,6 +212,8 @@ option (int c, const char *arg)
   if (c != 'o' && c != AJ_OPT_QUIET && c != OPT_MERGE && c != AJ_OPT_HELP
       && c != AJ_OPT_VERSION && c != '?' && c != ':')
     run_option = cli.params_where ? "--params" : args[optind - 1];
+  if (c == aj_cli_code (&cli, "mu-j") && !cli.params_where)
+    relax_passive = -1;         /* --mu-j on the command line decides again */
   switch (c)
     {
     case OPT_X: parse_axis ("--x", arg, &m.x); have_x = 1; return 1;
@@ -229,10 +227,6 @@ option (int c, const char *arg)
     case OPT_RELAX_PASSIVE:
       relax_passive = (int) aj_cli_count (&cli, "relax_passive", arg, 0, 1);
       return 1;
-    case AJ_OPT_PARAM + 4:      /* --mu-j on the command line decides again */
-      if (!cli.params_where)
-        relax_passive = -1;
-      return 0;
     default: return 0;
     }
 }
@@ -241,6 +235,98 @@ option (int c, const char *arg)
 static const struct aj_cli_key header_keys[] = {
   { "relax_passive", OPT_RELAX_PASSIVE }, { NULL, 0 }
 };
+
+/* --merge: the shard files after the options. */
+static int
+merge_shards (int argc, char **argv, int ranks)
+{
+  if (run_option)
+    aj_cli_usage_error (&cli, "--merge takes only -o, --quiet and the shard files "
+                        "(not %s)", run_option);
+  if (ranks > 1)
+    aj_cli_usage_error (&cli, "--merge runs alone, not under mpirun");
+  aj_cli_ready (&cli, optind, argv);
+  return aj_map_merge (&cli, argc - optind, argv + optind);
+}
+
+/* The grid's options agree with each other and with the model's. */
+static void
+check_grid (void)
+{
+  if (!have_x || !have_y)
+    aj_cli_usage_error (&cli, "both --x and --y are required");
+  if (overlap (m.x.param, m.y.param))
+    aj_cli_usage_error (&cli, "--x %s and --y %s set the same parameter",
+                        aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
+  for (int a = 0; a < 2; a++)
+    {
+      const char *name = aj_axis_names[a ? m.y.param : m.x.param];
+      int eta_axis = strncmp (name, "eta_", 4) == 0 && strcmp (name, "eta_p") != 0;
+      if (eta_axis && !isnan (cli.eta_eff))
+        aj_cli_usage_error (&cli, "--eta-eff conflicts with the axis %s", name);
+      if (strcmp (name, "eta_eff") == 0 && cli.eta_option)
+        aj_cli_usage_error (&cli, "the axis eta_eff conflicts with %s", cli.eta_option);
+    }
+  if (shard_n && cli.header_row)
+    aj_cli_usage_error (&cli, "--shard writes the '#' header that --merge joins; "
+                        "it cannot be used with --header-row");
+  if (shard_n && cli.csv)
+    aj_cli_usage_error (&cli, "--shard needs the '#' header that --merge checks; "
+                        "it cannot be used with --csv");
+}
+
+/* The map's settings from the common options. */
+static void
+spec_from_options (void)
+{
+  m.eta_eff = cli.eta_eff;
+  m.relax = cli.relax;
+  m.sim = cli.sim;
+  m.sim.cancel = aj_cli_stop_flag ();   /* a signal ends a point mid-way */
+  aj_cli_steady_options (&cli, &cli.p, &m.steady);   /* as aj-sweep's and aj-sim's */
+  m.relax_passive = relax_passive >= 0 ? relax_passive
+                    : !cli.mu_j_given && strcmp (aj_axis_names[m.x.param], "mu_j") != 0
+                      && strcmp (aj_axis_names[m.y.param], "mu_j") != 0;
+  m.row_first = (size_t) shard_k - 1;
+  m.row_step = shard_n ? (size_t) shard_n : 1;
+}
+
+/* The header and the column names; the number of SI columns (--tau). */
+static int
+write_header (void)
+{
+  aj_cli_header (&cli);
+  const aj_axis *axes[2] = { &m.x, &m.y };
+  for (int a = 0; a < 2; a++)
+    aj_cli_comment (&cli, a ? "y" : "x", "%s:%.17g:%.17g:%zu:%s", aj_axis_names[axes[a]->param],
+                    axes[a]->min, axes[a]->max, axes[a]->n, axes[a]->log ? "log" : "lin");
+  char metrics[512] = "";
+  for (size_t k = 0; k < m.nmetrics; k++)
+    snprintf (metrics + strlen (metrics), sizeof metrics - strlen (metrics), "%s%s",
+              k ? "," : "", aj_metric_names[m.metrics[k]]);
+  aj_cli_comment (&cli, "metric", "%s", metrics);
+  aj_cli_comment (&cli, "start", "%s", starts[m.start_at_rest]);
+  if (wants_relax (&m))         /* the relax metric's muscles: off (1) or as given */
+    aj_cli_comment (&cli, "relax_passive", "%d", m.relax_passive);
+  if (shard_n)
+    aj_cli_comment (&cli, "shard", "%ld/%ld", shard_k, shard_n);
+  char names[512];
+  snprintf (names, sizeof names, "%s %s", aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
+  for (size_t k = 0; k < m.nmetrics; k++)
+    snprintf (names + strlen (names), sizeof names - strlen (names), " %s",
+              aj_metric_columns[m.metrics[k]]);
+  int si_columns = 0;           /* with --tau: a freq axis in hertz, relax in seconds */
+  if (!isnan (cli.tau))
+    {
+      for (int a = 0; a < 2; a++)
+        if (is_freq (aj_axis_names[axes[a]->param]))
+          snprintf (names + strlen (names), sizeof names - strlen (names), " freq_hz"), si_columns++;
+      if (wants_relax (&m))
+        snprintf (names + strlen (names), sizeof names - strlen (names), " relax_s"), si_columns++;
+    }
+  aj_cli_columns (&cli, names);
+  return si_columns;
+}
 
 int
 main (int argc, char **argv)
@@ -275,82 +361,16 @@ main (int argc, char **argv)
 #endif
   cli.keys = header_keys;
   args = argv;
-  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
   if (merge)
-    {
-      if (run_option)
-        aj_cli_usage_error (&cli, "--merge takes only -o, --quiet and the shard files "
-                            "(not %s)", run_option);
-      if (ranks > 1)
-        aj_cli_usage_error (&cli, "--merge runs alone, not under mpirun");
-      aj_cli_ready (&cli, optind, argv);
-      return aj_map_merge (&cli, argc - optind, argv + optind);
-    }
-  if (!have_x || !have_y)
-    aj_cli_usage_error (&cli, "both --x and --y are required");
-  if (overlap (m.x.param, m.y.param))
-    aj_cli_usage_error (&cli, "--x %s and --y %s set the same parameter",
-                        aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
-  for (int a = 0; a < 2; a++)
-    {
-      const char *name = aj_axis_names[a ? m.y.param : m.x.param];
-      int eta_axis = strncmp (name, "eta_", 4) == 0 && strcmp (name, "eta_p") != 0;
-      if (eta_axis && !isnan (cli.eta_eff))
-        aj_cli_usage_error (&cli, "--eta-eff conflicts with the axis %s", name);
-      if (strcmp (name, "eta_eff") == 0 && cli.eta_option)
-        aj_cli_usage_error (&cli, "the axis eta_eff conflicts with %s", cli.eta_option);
-    }
-  if (shard_n && cli.header_row)
-    aj_cli_usage_error (&cli, "--shard writes the '#' header that --merge joins; "
-                        "it cannot be used with --header-row");
-  if (shard_n && cli.csv)
-    aj_cli_usage_error (&cli, "--shard needs the '#' header that --merge checks; "
-                        "it cannot be used with --csv");
+    return merge_shards (argc, argv, ranks);
+  check_grid ();
   cli.records = 1;
   if (rank > 0)                 /* rank 0 writes; the others only compute */
     cli.out_path = NULL, cli.resume = 0, cli.quiet = 1;
   aj_cli_ready (&cli, argc, argv);
-  m.eta_eff = cli.eta_eff;
-  m.relax = cli.relax;
-  m.sim = cli.sim;
-  m.sim.cancel = aj_cli_stop_flag ();   /* a signal ends a point mid-way */
-  aj_cli_steady_options (&cli, &cli.p, &m.steady);   /* as aj-sweep's and aj-sim's */
-  m.relax_passive = relax_passive >= 0 ? relax_passive
-                    : !cli.mu_j_given && strcmp (aj_axis_names[m.x.param], "mu_j") != 0
-                      && strcmp (aj_axis_names[m.y.param], "mu_j") != 0;
-  m.row_first = (size_t) shard_k - 1;
-  m.row_step = shard_n ? (size_t) shard_n : 1;
-
-  aj_cli_header (&cli);
-  const aj_axis *axes[2] = { &m.x, &m.y };
-  for (int a = 0; a < 2; a++)
-    aj_cli_comment (&cli, a ? "y" : "x", "%s:%.17g:%.17g:%zu:%s", aj_axis_names[axes[a]->param],
-                    axes[a]->min, axes[a]->max, axes[a]->n, axes[a]->log ? "log" : "lin");
-  char metrics[512] = "";
-  for (size_t k = 0; k < m.nmetrics; k++)
-    snprintf (metrics + strlen (metrics), sizeof metrics - strlen (metrics), "%s%s",
-              k ? "," : "", aj_metric_names[m.metrics[k]]);
-  aj_cli_comment (&cli, "metric", "%s", metrics);
-  aj_cli_comment (&cli, "start", "%s", starts[m.start_at_rest]);
-  if (wants_relax (&m))         /* the relax metric's muscles: off (1) or as given */
-    aj_cli_comment (&cli, "relax_passive", "%d", m.relax_passive);
-  if (shard_n)
-    aj_cli_comment (&cli, "shard", "%ld/%ld", shard_k, shard_n);
-  char names[512];
-  snprintf (names, sizeof names, "%s %s", aj_axis_names[m.x.param], aj_axis_names[m.y.param]);
-  for (size_t k = 0; k < m.nmetrics; k++)
-    snprintf (names + strlen (names), sizeof names - strlen (names), " %s",
-              aj_metric_columns[m.metrics[k]]);
-  int si_columns = 0;           /* with --tau: a freq axis in hertz, relax in seconds */
-  if (!isnan (cli.tau))
-    {
-      for (int a = 0; a < 2; a++)
-        if (is_freq (aj_axis_names[axes[a]->param]))
-          snprintf (names + strlen (names), sizeof names - strlen (names), " freq_hz"), si_columns++;
-      if (wants_relax (&m))
-        snprintf (names + strlen (names), sizeof names - strlen (names), " relax_s"), si_columns++;
-    }
-  aj_cli_columns (&cli, names);
+  spec_from_options ();
+  int si_columns = write_header ();
 
   int status;
 #ifdef HAVE_MPI

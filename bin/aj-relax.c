@@ -10,22 +10,19 @@
 
 static struct aj_cli cli;
 
+/* --help's own part (the common options follow: aj_cli_options). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
-  printf ("Usage: %s [OPTION]...\n"
-          "Release the joint at rest from theta* + theta_dev with no drive and\n"
-          "print 'key value' lines: tau_relax (the model, by event detection),\n"
-          "tau_lin (its linearisation at theta*, in closed form), damping (over,\n"
-          "critical or under, from the linear eigenvalues), theta_star_deg, k, c.\n"
-          "theta* is theta_rest unless --gravity printed moves it.  The muscles\n"
-          "are off (mu_j = 0, the paper's passive joint) unless --mu-j is given;\n"
-          "then they act at the operating-point activation.  A joint that has\n"
-          "not relaxed by --max-time is a failure (exit 1).\n\n", cli.prog);
-  aj_cli_help (&cli, stdout);
-  aj_cli_exit (AJ_EXIT_OK);
+  fprintf (out, "Usage: %s [OPTION]...\n"
+                "Release the joint at rest from theta* + theta_dev with no drive and\n"
+                "print 'key value' lines: tau_relax (the model, by event detection),\n"
+                "tau_lin (its linearisation at theta*, in closed form), damping (over,\n"
+                "critical or under, from the linear eigenvalues), theta_star_deg, k, c.\n"
+                "theta* is theta_rest unless --gravity printed moves it.  The muscles\n"
+                "are off (mu_j = 0, the paper's passive joint) unless --mu-j is given;\n"
+                "then they act at the operating-point activation.  A joint that has\n"
+                "not relaxed by --max-time is a failure (exit 1).\n\n", cli.prog);
 }
 
 int
@@ -40,7 +37,7 @@ main (int argc, char **argv)
   };
   aj_cli_init (&cli, "aj-relax");
   cli.simulates = 1;
-  aj_cli_options (&cli, argc, argv, longopts, NULL, usage);
+  aj_cli_options (&cli, argc, argv, longopts, NULL, describe);
   if (!cli.mu_j_given)
     cli.p.mu_j = 0;
   aj_cli_ready (&cli, argc, argv);

@@ -13,30 +13,27 @@ enum { OPT_PERIODS = AJ_CLI_TOOL, OPT_SAMPLES, OPT_THETA0, OPT_OMEGA0, OPT_STEAD
 
 static struct aj_cli cli;
 
+/* --help's own part (the common options follow: aj_cli_options). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
-  printf ("Usage: %s [OPTION]...\n"
-          "Integrate the full model under the drive and print the time series\n"
-          "  t theta_deg omega_deg A_fl A_ext\n"
-          "(omega in degrees per unit time; A_fl, A_ext the commanded activations,\n"
-          "operating point included, before the clip sigma).  The samples come\n"
-          "from the integrator's dense output; its steps are not shortened to them.\n\n"
-          "Run:\n"
-          "      --periods P      drive periods to print (10)\n"
-          "      --duration T     or the time to print, in the model's time unit\n"
-          "                       (with --drive step: twice the linear 2%% settling\n"
-          "                       time at the operating point, or 10 without one)\n"
-          "      --samples-per-period N   output samples per period (100)\n"
-          "      --samples N      with --drive step: output intervals over T (1000)\n"
-          "      --theta0 DEG     initial angle (default: theta*, the operating point)\n"
-          "      --omega0 DEG     initial angular velocity, degrees per unit time (0)\n"
-          "      --steady         first reach the periodic steady state (as aj-sweep)\n"
-          "                       and print from the next drive-period boundary\n\n", cli.prog);
-  aj_cli_help (&cli, stdout);
-  aj_cli_exit (AJ_EXIT_OK);
+  fprintf (out, "Usage: %s [OPTION]...\n"
+                "Integrate the full model under the drive and print the time series\n"
+                "  t theta_deg omega_deg A_fl A_ext\n"
+                "(omega in degrees per unit time; A_fl, A_ext the commanded activations,\n"
+                "operating point included, before the clip sigma).  The samples come\n"
+                "from the integrator's dense output; its steps are not shortened to them.\n\n"
+                "Run:\n"
+                "      --periods P      drive periods to print (10)\n"
+                "      --duration T     or the time to print, in the model's time unit\n"
+                "                       (with --drive step: twice the linear 2%% settling\n"
+                "                       time at the operating point, or 10 without one)\n"
+                "      --samples-per-period N   output samples per period (100)\n"
+                "      --samples N      with --drive step: output intervals over T (1000)\n"
+                "      --theta0 DEG     initial angle (default: theta*, the operating point)\n"
+                "      --omega0 DEG     initial angular velocity, degrees per unit time (0)\n"
+                "      --steady         first reach the periodic steady state (as aj-sweep)\n"
+                "                       and print from the next drive-period boundary\n\n", cli.prog);
 }
 
 static double periods = 10, duration = NAN, theta0 = NAN, omega0 = 0;
@@ -150,7 +147,7 @@ main (int argc, char **argv)
   cli.simulates = 1;
   cli.step_drive = 1;
   cli.keys = result_keys;
-  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
   aj_cli_ready (&cli, argc, argv);
   aj_params *p = &cli.p;
   int theta0_given = !isnan (theta0), step = p->drive == AJ_DRIVE_STEP, duration_given = !isnan (duration);

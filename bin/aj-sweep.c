@@ -15,36 +15,32 @@ enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS };
 
 static struct aj_cli cli;
 
+/* --help's own part (the common options follow: aj_cli_options). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
-  printf ("Usage: %s [OPTION]...\n"
-          "For each frequency, find the full model's periodic steady state (from\n"
-          "the linear prediction's orbit), measure one period, and print it beside\n"
-          "the linear prediction for the same drive:\n"
-          "  freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd\n"
-          "  lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg\n"
-          "  lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet\n"
-          "Frequencies are in cycles per unit time; phases are relative to\n"
-          "sin(2 pi f t + phase), continuous along the sweep; amp1_err is\n"
-          "amp1/lin_amp1 - 1; dc_deg is the mean of theta - theta*; periods counts\n"
-          "those integrated to reach the steady state; spins is 1 for an orbit\n"
-          "through full turns (past a --spin-limit of 360 or more); floquet is\n"
-          "the largest Floquet multiplier modulus.\n"
-          "Each point starts on the linear prediction's orbit.  A failed point is\n"
-          "a row of nan, reported on stderr; an unstable orbit (floquet > 1) is\n"
-          "not the attractor: its measurement columns are nan too.  A point that\n"
-          "leaves the joint's range (--spin-limit) keeps periods: those it took.\n\n"
-          "Sweep:\n"
-          "      --fmin F         lowest frequency (0.01)\n"
-          "      --fmax F         highest frequency (100)\n"
-          "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
-          cli.prog);
-  aj_cli_help_records (stdout);
-  aj_cli_help (&cli, stdout);
-  aj_cli_exit (AJ_EXIT_OK);
+  fprintf (out, "Usage: %s [OPTION]...\n"
+                "For each frequency, find the full model's periodic steady state (from\n"
+                "the linear prediction's orbit), measure one period, and print it beside\n"
+                "the linear prediction for the same drive:\n"
+                "  freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd\n"
+                "  lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg\n"
+                "  lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet\n"
+                "Frequencies are in cycles per unit time; phases are relative to\n"
+                "sin(2 pi f t + phase), continuous along the sweep; amp1_err is\n"
+                "amp1/lin_amp1 - 1; dc_deg is the mean of theta - theta*; periods counts\n"
+                "those integrated to reach the steady state; spins is 1 for an orbit\n"
+                "through full turns (past a --spin-limit of 360 or more); floquet is\n"
+                "the largest Floquet multiplier modulus.\n"
+                "Each point starts on the linear prediction's orbit.  A failed point is\n"
+                "a row of nan, reported on stderr; an unstable orbit (floquet > 1) is\n"
+                "not the attractor: its measurement columns are nan too.  A point that\n"
+                "leaves the joint's range (--spin-limit) keeps periods: those it took.\n\n"
+                "Sweep:\n"
+                "      --fmin F         lowest frequency (0.01)\n"
+                "      --fmax F         highest frequency (100)\n"
+                "      --points N       log-spaced points, inclusive (41); 1: --fmin alone\n\n",
+                cli.prog);
 }
 
 #define NCOLS 20
@@ -111,7 +107,7 @@ main (int argc, char **argv)
   cli.simulates = 1;
   cli.records = 1;
   cli.keys = result_keys;
-  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
   double fmin = freq_min, fmax = freq_max;
   if (points > 1 && fmin > fmax)
     aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);

@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,24 +15,10 @@
 #include "cli.h"
 
 
-/* The numeric parameter options, AJ_OPT_PARAM + i in cli.h. */
-static const struct
-{
-  const char *option, *field;
-  int degrees;
-} param_options[] = {
-  { "--eta-a", "eta_a", 0 }, { "--eta-fl", "eta_fl", 0 },
-  { "--eta-ext", "eta_ext", 0 }, { "--eta-p", "eta_p", 0 },
-  { "--mu-j", "mu_j", 0 }, { "--mu-m", "mu_m", 0 }, { "--gamma", "gamma", 0 },
-  { "--inertia", "inertia", 0 }, { "--lmin", "lmin", 0 },
-  { "--lmin-fl", "lmin_fl", 0 }, { "--lmin-ext", "lmin_ext", 0 },
-  { "--theta-rest", "theta_rest", 1 }, { "--amplitude", "amplitude", 0 },
-  { "--freq", "freq", 0 }, { "--phase", "phase", 1 },
-  { "--op-fl", "op_fl", 0 }, { "--op-ext", "op_ext", 0 },
-  { "--pass-db", "pass_db", 0 }, { "--stop-db", "stop_db", 0 },
-  { "--stop-stiffness", "stop_stiffness", 0 }, { "--stop-damping", "stop_damping", 0 },
-};
-#define NPARAM_OPTIONS ((int) (sizeof param_options / sizeof param_options[0]))
+/* The parameters' options, one an entry of aj_params_info: "--eta-fl"
+   for eta_fl, code AJ_OPT_PARAM + i (param_names fills it). */
+static char param_opt[AJ_OPT_PARAM_GROUP - AJ_OPT_PARAM][32];
+static size_t nparams;
 
 static double from_degrees (double deg);
 
@@ -113,7 +100,7 @@ aj_cli_die (struct aj_cli *cli, int status, const char *what)
 
 /* After --help and --version: standard output is closed and a failed write
    (a full disk, /dev/full) is exit 1 with a message, as coreutils'
-   close_stdout makes it.  Run at exit, since the tools' usage () exits. */
+   close_stdout makes it.  Run at exit, since --help exits. */
 static const char *stdout_prog;
 
 static void
@@ -221,6 +208,15 @@ aj_cli_count (struct aj_cli *cli, const char *opt, const char *arg, long min,
   return v;
 }
 
+/* A choice the tool takes: not the drive none, nor its step unless the
+   tool takes a step drive. */
+static int
+choice_offered (const struct aj_cli *cli, const char *const names[], int k)
+{
+  return !(names == aj_drive_names
+           && (k == AJ_DRIVE_NONE || (k == AJ_DRIVE_STEP && !cli->step_drive)));
+}
+
 int
 aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
                const char *const names[])
@@ -230,8 +226,7 @@ aj_cli_choice (struct aj_cli *cli, const char *opt, const char *arg,
     {
       char expected[200] = "one of";
       for (int k = 0; names[k] != NULL; k++)
-        if (!(names == aj_drive_names
-              && (k == AJ_DRIVE_NONE || (k == AJ_DRIVE_STEP && !cli->step_drive))))
+        if (choice_offered (cli, names, k))
           snprintf (expected + strlen (expected), sizeof expected - strlen (expected),
                     "%s %s", k ? "," : "", names[k]);
       bad_value (cli, opt, arg, expected);
@@ -294,15 +289,15 @@ aj_cli_angle (struct aj_cli *cli, const char *opt, const char *arg)
   return from_degrees (aj_cli_double (cli, opt, arg));
 }
 
+/* A number, or both of a pair (--eta-a, --lmin). */
 static void
-set_param (struct aj_cli *cli, int index, const char *arg)
+set_param (struct aj_cli *cli, const aj_param_info *info, const char *opt, const char *arg)
 {
-  const char *opt = param_options[index].option;
-  const char *field = param_options[index].field;
+  const char *field = info->name;
   double v;
   if (!parse_double (arg, &v))
     bad_value (cli, opt, arg, aj_params_expect (field));
-  if (param_options[index].degrees)
+  if (info->angle)
     v = from_degrees (v);
   if (aj_params_set (&cli->p, field, v) != AJ_OK)
     bad_value (cli, opt, arg, aj_params_expect (field));
@@ -318,95 +313,110 @@ set_param (struct aj_cli *cli, int index, const char *arg)
     cli->mu_j_given = 1;
 }
 
-int
-aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
-               void (*usage) (int status))
+/* --eta-eff: applied after the options (aj_cli_ready), from mu_m then. */
+static void
+set_eta_eff (struct aj_cli *cli, const char *opt, const char *arg)
+{
+  double v;
+  if (!parse_double (arg, &v) || v < 0)
+    bad_value (cli, opt, arg, aj_params_expect ("eta_eff"));
+  cli->eta_eff = v;
+  cli->eta_eff_from_file = cli->params_where != NULL;
+  if (cli->params_where)
+    cli->eta_option = NULL;     /* the file's eta_eff replaces them */
+}
+
+static void
+set_choice (struct aj_cli *cli, const aj_param_info *info, const char *opt, const char *arg)
+{
+  int k = aj_cli_choice (cli, opt, arg, info->choices);
+  if (!choice_offered (cli, info->choices, k))
+    bad_value (cli, opt, arg,
+               k == AJ_DRIVE_STEP
+               ? "a periodic drive (only aj-sim takes a step: its response has no period)"
+               : "one of alternating, cocontract, extensor, flexor");
+  aj_params_set (&cli->p, info->name, k);
+}
+
+/* --joint-range LO:HI in degrees, or none: joint_lo and joint_hi. */
+static void
+set_stops (struct aj_cli *cli, const char *opt, const char *arg)
+{
+  const char *colon = strchr (arg, ':');
+  double lo = 0, hi = 0;
+  if (strcmp (arg, "none") == 0)
+    {
+      cli->p.joint_lo = -INFINITY, cli->p.joint_hi = INFINITY;
+      return;
+    }
+  char first[128];
+  if (colon == NULL || (size_t) (colon - arg) >= sizeof first)
+    bad_value (cli, opt, arg, "LO:HI in degrees, or none");
+  snprintf (first, sizeof first, "%.*s", (int) (colon - arg), arg);
+  if (!parse_double (first, &lo) || !parse_double (colon + 1, &hi))
+    bad_value (cli, opt, arg, "LO:HI in degrees, or none");
+  if (!(lo < hi))
+    bad_value (cli, opt, arg, "LO:HI with LO < HI");
+  cli->p.joint_lo = from_degrees (lo), cli->p.joint_hi = from_degrees (hi);
+}
+
+/* The option of the parameter aj_params_info (I). */
+static void
+param_option (struct aj_cli *cli, size_t i, const char *arg)
+{
+  const aj_param_info *info = aj_params_info (i);
+  switch (info->kind)
+    {
+    case AJ_PARAM_EFFECTIVE: set_eta_eff (cli, param_opt[i], arg); break;
+    case AJ_PARAM_CHOICE: set_choice (cli, info, param_opt[i], arg); break;
+    case AJ_PARAM_STOPS: set_stops (cli, param_opt[i], arg); break;
+    default: set_param (cli, info, param_opt[i], arg);
+    }
+}
+
+/* --help: the tool's text, then the common options it has; exit 0. */
+static void __attribute__ ((noreturn))
+show_help (struct aj_cli *cli)
+{
+  check_stdout_at_exit (cli);
+  if (cli->describe)            /* a harness has none */
+    cli->describe (stdout);
+  if (cli->describe && !cli->help_complete)
+    {
+      if (aj_cli_has (cli, "resume"))
+        aj_cli_help_records (stdout);
+      aj_cli_help (cli, stdout);
+    }
+  aj_cli_exit (AJ_EXIT_OK);
+}
+
+/* The flags: an option without a value that sets one field to 1. */
+static int
+flag_option (struct aj_cli *cli, int c)
+{
+  static const struct { int code; size_t field; } flags[] = {
+    { AJ_OPT_CSV, offsetof (struct aj_cli, csv) },
+    { AJ_OPT_QUIET, offsetof (struct aj_cli, quiet) },
+    { AJ_OPT_STRICT, offsetof (struct aj_cli, strict) },
+    { AJ_OPT_RESUME, offsetof (struct aj_cli, resume) },
+    { AJ_OPT_JSON, offsetof (struct aj_cli, json) },
+    { AJ_OPT_HEADER_ROW, offsetof (struct aj_cli, header_row) },
+  };
+  for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
+    if (flags[i].code == c)
+      {
+        *(int *) ((char *) cli + flags[i].field) = 1;
+        return 1;
+      }
+  return 0;
+}
+
+/* The integrator's settings (--stepper, --rtol, --atol, --accuracy). */
+static int
+integrator_option (struct aj_cli *cli, int c, const char *arg)
 {
   switch (c)
     {
-    case AJ_OPT_HELP:
-      check_stdout_at_exit (cli);
-      usage (AJ_EXIT_OK);
-      return 1;
-    case AJ_OPT_VERSION:
-      aj_cli_version (cli);
-    case 'o':
-      if (*arg == '\0')
-        aj_cli_usage_error (cli, "-o needs a file name (it was given '')");
-      cli->out_path = arg;
-      return 1;
-    case AJ_OPT_CSV:
-      cli->csv = 1;
-      return 1;
-    case AJ_OPT_QUIET:
-      cli->quiet = 1;
-      return 1;
-    case AJ_OPT_STRICT:
-      cli->strict = 1;
-      return 1;
-    case AJ_OPT_RESUME:
-      cli->resume = 1;
-      return 1;
-    case AJ_OPT_JSON:
-      cli->json = 1;
-      return 1;
-    case AJ_OPT_HEADER_ROW:
-      cli->header_row = 1;
-      return 1;
-    case AJ_OPT_ETA_EFF:
-      {
-        double v;
-        if (!parse_double (arg, &v) || v < 0)
-          bad_value (cli, "--eta-eff", arg, "a finite number >= 0");
-        cli->eta_eff = v;
-        cli->eta_eff_from_file = cli->params_where != NULL;
-        if (cli->params_where)
-          cli->eta_option = NULL;   /* the file's eta_eff replaces them */
-        return 1;
-      }
-    case AJ_OPT_GEOMETRY:
-      cli->p.geometry = aj_cli_choice (cli, "--geometry", arg, aj_geometry_names);
-      return 1;
-    case AJ_OPT_GATING:
-      cli->p.gating = aj_cli_choice (cli, "--gating", arg, aj_gating_names);
-      return 1;
-    case AJ_OPT_GRAVITY:
-      cli->p.gravity = aj_cli_choice (cli, "--gravity", arg, aj_gravity_names);
-      return 1;
-    case AJ_OPT_MUSCLE_FORCE:
-      cli->p.muscle_force = aj_cli_choice (cli, "--muscle-force", arg, aj_muscle_force_names);
-      return 1;
-    case AJ_OPT_JOINT_RANGE:
-      {
-        const char *colon = strchr (arg, ':');
-        double lo = 0, hi = 0;
-        if (strcmp (arg, "none") == 0)
-          {
-            cli->p.joint_lo = -INFINITY, cli->p.joint_hi = INFINITY;
-            return 1;
-          }
-        char first[128];
-        if (colon == NULL || (size_t) (colon - arg) >= sizeof first)
-          bad_value (cli, "--joint-range", arg, "LO:HI in degrees, or none");
-        snprintf (first, sizeof first, "%.*s", (int) (colon - arg), arg);
-        if (!parse_double (first, &lo) || !parse_double (colon + 1, &hi))
-          bad_value (cli, "--joint-range", arg, "LO:HI in degrees, or none");
-        if (!(lo < hi))
-          bad_value (cli, "--joint-range", arg, "LO:HI with LO < HI");
-        cli->p.joint_lo = from_degrees (lo), cli->p.joint_hi = from_degrees (hi);
-        return 1;
-      }
-    case AJ_OPT_DRIVE:
-      {
-        int d = aj_cli_choice (cli, "--drive", arg, aj_drive_names);
-        if (d == AJ_DRIVE_NONE || (d == AJ_DRIVE_STEP && !cli->step_drive))
-          bad_value (cli, "--drive", arg,
-                     d == AJ_DRIVE_STEP
-                     ? "a periodic drive (only aj-sim takes a step: its response has no period)"
-                     : "one of alternating, cocontract, extensor, flexor");
-        cli->p.drive = d;
-        return 1;
-      }
     case AJ_OPT_STEPPER:
       cli->sim.stepper = aj_cli_choice (cli, "--stepper", arg, aj_stepper_names);
       return 1;
@@ -420,12 +430,20 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
       cli->sim.atol = aj_cli_nonneg (cli, "--atol", arg);
       cli->atol_given = 1;
       return 1;
-    case AJ_OPT_TAU:
-      cli->tau = aj_cli_positive (cli, "--tau", arg);
-      return 1;
     case AJ_OPT_ACCURACY:
       cli->accuracy = aj_cli_positive (cli, "--accuracy", arg) / AJ_CLI_DEG;
       return 1;
+    default:
+      return 0;
+    }
+}
+
+/* The steady state's and the relaxation's settings. */
+static int
+steady_relax_option (struct aj_cli *cli, int c, const char *arg)
+{
+  switch (c)
+    {
     case AJ_OPT_METHOD:
       cli->method = aj_cli_choice (cli, "--method", arg, aj_steady_method_names);
       return 1;
@@ -457,24 +475,56 @@ aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
     case AJ_OPT_MAX_TIME:
       cli->relax.max_time = aj_cli_positive (cli, "--max-time", arg);
       return 1;
-    case ':':
-      aj_cli_usage_error (cli, "option '%s' needs a value", argv[optind - 1]);
-    case '?':
-      if (optopt > 0 && optopt < 256)
-        aj_cli_usage_error (cli, "unrecognized option '-%c'", optopt);
-      if (optopt >= 256 && strchr (argv[optind - 1], '='))
-        /* getopt_long's way of saying that a flag was given a value */
-        aj_cli_usage_error (cli, "option '%.*s' takes no value", (int) strcspn (argv[optind - 1], "="),
-                            argv[optind - 1]);
-      ambiguous_option (cli, argv[optind - 1]);
-      aj_cli_usage_error (cli, "unrecognized option '%s'", argv[optind - 1]);
     default:
-      if (c >= AJ_OPT_PARAM && c < AJ_OPT_PARAM + NPARAM_OPTIONS)
+      return 0;
+    }
+}
+
+/* getopt_long's complaint C (':' or '?') about the option before optind,
+   in words. */
+static void __attribute__ ((noreturn))
+getopt_error (struct aj_cli *cli, int c, char **argv)
+{
+  const char *opt = argv[optind - 1];
+  if (c == ':')
+    aj_cli_usage_error (cli, "option '%s' needs a value", opt);
+  if (optopt > 0 && optopt < 256)
+    aj_cli_usage_error (cli, "unrecognized option '-%c'", optopt);
+  if (optopt >= 256 && strchr (opt, '='))
+    /* getopt_long's way of saying that a flag was given a value */
+    aj_cli_usage_error (cli, "option '%.*s' takes no value", (int) strcspn (opt, "="), opt);
+  ambiguous_option (cli, opt);
+  aj_cli_usage_error (cli, "unrecognized option '%s'", opt);
+}
+
+int
+aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv)
+{
+  switch (c)
+    {
+    case AJ_OPT_HELP:
+      show_help (cli);
+    case AJ_OPT_VERSION:
+      aj_cli_version (cli);
+    case 'o':
+      if (*arg == '\0')
+        aj_cli_usage_error (cli, "-o needs a file name (it was given '')");
+      cli->out_path = arg;
+      return 1;
+    case AJ_OPT_TAU:
+      cli->tau = aj_cli_positive (cli, "--tau", arg);
+      return 1;
+    case ':':
+    case '?':
+      getopt_error (cli, c, argv);
+    default:
+      if (c >= AJ_OPT_PARAM && c < AJ_OPT_PARAM + (int) nparams)
         {
-          set_param (cli, c - AJ_OPT_PARAM, arg);
+          param_option (cli, (size_t) (c - AJ_OPT_PARAM), arg);
           return 1;
         }
-      return 0;
+      return flag_option (cli, c) || integrator_option (cli, c, arg)
+             || steady_relax_option (cli, c, arg);
     }
 }
 
@@ -494,18 +544,74 @@ dispatch (struct aj_cli *cli, int c, const char *arg, char **argv)
   if (c == AJ_OPT_PARAMS)
     aj_cli_params (cli, arg);
   else if (!(cli->option && cli->option (c, arg))
-           && !aj_cli_common (cli, c, arg, argv, cli->usage))
-    cli->usage (AJ_EXIT_USAGE);
+           && !aj_cli_common (cli, c, arg, argv))
+    aj_cli_usage_error (cli, "bad usage");
+}
+
+/* "--eta-fl" for eta_fl, once. */
+static void
+param_names (void)
+{
+  const aj_param_info *info;
+  for (; (info = aj_params_info (nparams)) != NULL; nparams++)
+    {
+      if (nparams >= sizeof param_opt / sizeof param_opt[0])
+        abort ();               /* more parameters than option codes */
+      char *name = param_opt[nparams];
+      snprintf (name, sizeof param_opt[0], "--%s", info->name);
+      for (char *c = name + 2; *c; c++)
+        if (*c == '_')
+          *c = '-';
+    }
+}
+
+const struct option *
+aj_cli_longopts (struct aj_cli *cli, const struct option *longopts)
+{
+  size_t n = 0, max = sizeof cli->opts / sizeof cli->opts[0] - 1;
+  param_names ();
+  for (const struct option *o = longopts; o->name; o++)
+    {
+      int group = o->val - AJ_OPT_PARAM_GROUP;
+      if (o->name[0] != '\0' || group < 0 || group > AJ_PARAM_REGIME)
+        {
+          if (n == max)
+            abort ();           /* cli->opts is too small */
+          cli->opts[n++] = *o;
+          continue;
+        }
+      for (size_t i = 0; i < nparams; i++)
+        {
+          const aj_param_info *info = aj_params_info (i);
+          if ((int) info->group != group || info->help == NULL)
+            continue;           /* joint_lo, joint_hi: set as --joint-range */
+          if (n == max)
+            abort ();
+          cli->opts[n++] = (struct option) { param_opt[i] + 2, required_argument, NULL,
+                                             AJ_OPT_PARAM + (int) i };
+        }
+    }
+  cli->opts[n] = (struct option) { NULL, 0, NULL, 0 };
+  return cli->longopts = cli->opts;
+}
+
+int
+aj_cli_code (const struct aj_cli *cli, const char *name)
+{
+  for (const struct option *o = cli->longopts; o && o->name; o++)
+    if (strcmp (o->name, name) == 0)
+      return o->val;
+  return -1;
 }
 
 void
 aj_cli_options (struct aj_cli *cli, int argc, char **argv, const struct option *longopts,
-                int (*option) (int c, const char *arg), void (*usage) (int status))
+                int (*option) (int c, const char *arg), void (*describe) (FILE *out))
 {
   int c;
-  cli->longopts = longopts;
+  longopts = aj_cli_longopts (cli, longopts);
   cli->option = option;
-  cli->usage = usage;
+  cli->describe = describe;
   while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
     dispatch (cli, c, optarg, argv);
 }
@@ -869,42 +975,7 @@ static const struct
   { "steady-tol", "      --steady-tol X   period-to-period convergence, relative to the\n"
     "                       motion's peak-to-peak (1e-9; never tighter than rtol/2)\n" },
   { "harmonics", "      --harmonics K    harmonics measured, 1..64 (8)\n" },
-  { NULL, "Model (dimensionless):\n" },
-  { "eta-a", "      --eta-a X        both muscles' stiffness-to-damping ratio (1000)\n" },
-  { "eta-fl", "      --eta-fl X       flexor's eta_a (1000)\n" },
-  { "eta-ext", "      --eta-ext X      extensor's eta_a (1000)\n" },
-  { "eta-eff", "      --eta-eff X      fixed total capacity: eta_fl = eta_ext = 2X/(1+mu_m)\n" },
-  { "eta-p", "      --eta-p X        passive stiffness-to-damping ratio (1)\n" },
-  { "mu-j", "      --mu-j X         active-to-passive torque ratio (1)\n" },
-  { "mu-m", "      --mu-m X         extensor-to-flexor strength ratio, > 0 (1)\n" },
-  { "gamma", "      --gamma X        load (1)\n" },
-  { "inertia", "      --inertia X      moment of inertia J, > 0 (0.1)\n" },
-  { "lmin", "      --lmin X         both muscles' length at full activation, [0, 1) (0.5)\n" },
-  { "lmin-fl", "      --lmin-fl X      flexor's L_min (0.5)\n" },
-  { "lmin-ext", "      --lmin-ext X     extensor's L_min (0.5)\n" },
-  { "theta-rest", "      --theta-rest DEG rest angle in degrees (90)\n" },
-  { "geometry", "      --geometry excursion|printed   muscle lengths (excursion)\n" },
-  { "gating", "      --gating none|activation       sigma(A) factor on force (none)\n" },
-  { "gravity", "      --gravity hanging|printed      load gamma sin(theta - theta_rest) (hanging)\n" },
-  { "muscle-force", "      --muscle-force signed|tension  tension: muscles only pull, F <- min(F, 0)\n"
-    "                       (signed: as Eq. 4, they may push)\n" },
-  { "joint-range", "      --joint-range LO:HI|none       end stops at absolute angles LO < HI,\n"
-    "                       degrees: a penalty spring and a one-way damper (none)\n" },
-  { "stop-stiffness", "      --stop-stiffness K  end-stop stiffness k_s, > 0 (1e5)\n" },
-  { "stop-damping", "      --stop-damping Z  end-stop damping ratio zeta_s, >= 0: c_s =\n"
-    "                       2 Z sqrt(k_s J), only while moving deeper (0.5)\n" },
-  { NULL, "Drive:\n" },
-  { "drive", "      --drive alternating|cocontract|extensor|flexor   (alternating)\n" },
-  { "drive step", "      --drive alternating|cocontract|extensor|flexor|step   (alternating);\n"
-    "                       step: from t = 0 the extensor at op-ext + A and the\n"
-    "                       flexor at op-fl - A (the alternating drive's s = 1)\n" },
-  { "amplitude", "      --amplitude A    activation amplitude, >= 0 (1)\n" },
-  { "freq", "      --freq F         frequency, cycles per unit time, > 0 (1)\n" },
-  { "phase", "      --phase DEG      drive phase: s = sin(2 pi F t + phase) (0)\n" },
-  { "op-fl", "      --op-fl A        operating-point flexor activation (0)\n" },
-  { "op-ext", "      --op-ext A       operating-point extensor activation (0)\n" },
-  { "pass-db", "      --pass-db DB     regime I when rho >= DB (-3)\n" },
-  { "stop-db", "      --stop-db DB     regime III when rho <= DB (-20)\n" },
+  { NULL, NULL },               /* the parameters (param_help) */
   { NULL, "Output:\n" },
   { "params", "      --params FILE    settings from FILE, 'key = value' lines as the\n"
     "                       output's header writes them ('#' optional): replays\n"
@@ -927,12 +998,132 @@ static const struct
   { "version", "      --version        version\n" },
 };
 
+/* A default as the help shows it: %g, and from 1e5 up as 1e5. */
+static void
+help_number (char *buf, size_t size, double v)
+{
+  if (fabs (v) < 1e5)
+    {
+      snprintf (buf, size, "%g", v);
+      return;
+    }
+  for (int prec = 0; prec <= 16; prec++)
+    {
+      snprintf (buf, size, "%.*e", prec, v);
+      if (strtod (buf, NULL) == v)
+        break;
+    }
+  char *e = strchr (buf, 'e');
+  if (e)
+    snprintf (e, size - (size_t) (e - buf), "e%d", atoi (e + 1));
+}
+
+/* TEXT with its lines after the first under the help's text column. */
+static void
+help_text (FILE *out, const char *text)
+{
+  for (const char *c = text; *c; c++)
+    if (*c == '\n')
+      fputs ("\n                       ", out);
+    else
+      fputc (*c, out);
+}
+
+/* The drive: the periodic kinds, and the step for a tool that takes it. */
+static void
+drive_help (const struct aj_cli *cli, FILE *out, const aj_param_info *info,
+            const aj_params *d)
+{
+  fputs ("      --drive ", out);
+  for (int k = 0, shown = 0; info->choices[k]; k++)
+    if (choice_offered (cli, info->choices, k))
+      fprintf (out, "%s%s", shown++ ? "|" : "", info->choices[k]);
+  fprintf (out, "   (%s)", info->choices[d->drive]);
+  if (cli->step_drive)
+    {
+      fputs (";\n                       ", out);
+      help_text (out, info->help);
+    }
+  fputc ('\n', out);
+}
+
+/* One parameter's help line: the option and its value, in a column of 16
+   (a choice's names: 30), what it is, its default D in parentheses (a
+   choice whose help already names it in parentheses: that). */
+static void
+param_help_line (const struct aj_cli *cli, FILE *out, size_t i, const aj_params *d)
+{
+  const aj_param_info *info = aj_params_info (i);
+  char left[160], def[80] = "";
+  double v = 0;
+  if (info->kind == AJ_PARAM_CHOICE && info->choices == aj_drive_names)
+    {
+      drive_help (cli, out, info, d);
+      return;
+    }
+  int wide = info->kind == AJ_PARAM_CHOICE || info->kind == AJ_PARAM_STOPS;
+  snprintf (left, sizeof left, "%s ", param_opt[i]);
+  if (info->kind == AJ_PARAM_CHOICE)
+    for (int k = 0; info->choices[k]; k++)
+      snprintf (left + strlen (left), sizeof left - strlen (left), "%s%s", k ? "|" : "",
+                info->choices[k]);
+  else
+    snprintf (left + strlen (left), sizeof left - strlen (left), "%s", info->value_name);
+  aj_params_get (d, info->name, &v);
+  if (info->kind == AJ_PARAM_CHOICE)
+    snprintf (def, sizeof def, "(%s", info->choices[(int) v]);
+  else if (info->kind == AJ_PARAM_STOPS && isinf (d->joint_lo) && isinf (d->joint_hi))
+    snprintf (def, sizeof def, "(none");
+  else if (info->kind == AJ_PARAM_STOPS)
+    {
+      char hi[32];
+      help_number (def, sizeof def, aj_cli_degrees (d->joint_lo));
+      help_number (hi, sizeof hi, aj_cli_degrees (d->joint_hi));
+      snprintf (def + strlen (def), sizeof def - strlen (def), ":%s", hi);
+    }
+  else if (info->kind != AJ_PARAM_EFFECTIVE)   /* eta_eff has none */
+    {
+      def[0] = '(';
+      help_number (def + 1, sizeof def - 1, info->angle ? aj_cli_degrees (v) : v);
+    }
+  fprintf (out, "      %-*s%s", wide ? 30 : 16, left, !wide && strlen (left) > 16 ? "  " : " ");
+  help_text (out, info->help);
+  if (*def && !(info->kind == AJ_PARAM_CHOICE && strstr (info->help, def)))
+    fprintf (out, " %s)", def);
+  fputc ('\n', out);
+}
+
+/* The model's options the tool has, then the drive's. */
+static void
+param_help (const struct aj_cli *cli, FILE *out)
+{
+  aj_params d;
+  aj_params_default (&d);
+  for (int joint = 1; joint >= 0; joint--)
+    {
+      int shown = 0;
+      for (size_t i = 0; i < nparams; i++)
+        if ((aj_params_info (i)->group == AJ_PARAM_JOINT) == joint
+            && aj_params_info (i)->help && aj_cli_has (cli, param_opt[i] + 2))
+          {
+            if (!shown++)
+              fputs (joint ? "Model (dimensionless):\n" : "Drive:\n", out);
+            param_help_line (cli, out, i, &d);
+          }
+    }
+}
+
 void
 aj_cli_help (const struct aj_cli *cli, FILE *out)
 {
   size_t n = sizeof help_lines / sizeof help_lines[0];
   for (size_t i = 0; i < n; i++)
     {
+      if (help_lines[i].text == NULL)
+        {
+          param_help (cli, out);
+          continue;
+        }
       if (help_lines[i].option)
         {
           /* A tool that takes a step drive shows "drive step" for "drive". */

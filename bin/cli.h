@@ -16,13 +16,12 @@ enum { AJ_EXIT_OK = 0, AJ_EXIT_FAIL = 1, AJ_EXIT_USAGE = 2 };
 enum
 {
   AJ_OPT_HELP = 256, AJ_OPT_VERSION, AJ_OPT_CSV, AJ_OPT_QUIET, AJ_OPT_STRICT,
-  AJ_OPT_ETA_EFF, AJ_OPT_GEOMETRY, AJ_OPT_GATING, AJ_OPT_GRAVITY, AJ_OPT_DRIVE,
   AJ_OPT_STEPPER, AJ_OPT_RTOL, AJ_OPT_ATOL, AJ_OPT_MAX_PERIODS,
   AJ_OPT_STEADY_TOL, AJ_OPT_HARMONICS, AJ_OPT_THETA_DEV, AJ_OPT_CRITERION,
   AJ_OPT_MAX_TIME, AJ_OPT_METHOD, AJ_OPT_ACCURACY, AJ_OPT_RESUME, AJ_OPT_TAU,
-  AJ_OPT_JSON, AJ_OPT_HEADER_ROW, AJ_OPT_MUSCLE_FORCE, AJ_OPT_JOINT_RANGE, AJ_OPT_SPIN_LIMIT,
-  AJ_OPT_PARAMS,
-  AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the i-th numeric parameter */
+  AJ_OPT_JSON, AJ_OPT_HEADER_ROW, AJ_OPT_SPIN_LIMIT, AJ_OPT_PARAMS,
+  AJ_OPT_PARAM,              /* AJ_OPT_PARAM + i: the parameter aj_params_info (i) */
+  AJ_OPT_PARAM_GROUP = AJ_OPT_PARAM + 64,   /* + an aj_param_group: see below */
   AJ_CLI_TOOL = 512
 };
 
@@ -36,46 +35,23 @@ enum
   { "csv", no_argument, NULL, AJ_OPT_CSV }, \
   { "tau", required_argument, NULL, AJ_OPT_TAU }
 
+/* The model parameters of a group (aj_params_info): a placeholder that
+   aj_cli_longopts replaces with one option per parameter of GROUP, named
+   after it ("--eta-fl" for eta_fl), in the table's order. */
+#define AJ_CLI_PARAM_LONGOPTS(group) { "", no_argument, NULL, AJ_OPT_PARAM_GROUP + (group) }
+
 /* The joint itself: every tool with a model. */
-#define AJ_CLI_MODEL_LONGOPTS \
-  { "eta-eff", required_argument, NULL, AJ_OPT_ETA_EFF }, \
-  { "geometry", required_argument, NULL, AJ_OPT_GEOMETRY }, \
-  { "gating", required_argument, NULL, AJ_OPT_GATING }, \
-  { "gravity", required_argument, NULL, AJ_OPT_GRAVITY }, \
-  { "eta-a", required_argument, NULL, AJ_OPT_PARAM + 0 }, \
-  { "eta-fl", required_argument, NULL, AJ_OPT_PARAM + 1 }, \
-  { "eta-ext", required_argument, NULL, AJ_OPT_PARAM + 2 }, \
-  { "eta-p", required_argument, NULL, AJ_OPT_PARAM + 3 }, \
-  { "mu-j", required_argument, NULL, AJ_OPT_PARAM + 4 }, \
-  { "mu-m", required_argument, NULL, AJ_OPT_PARAM + 5 }, \
-  { "gamma", required_argument, NULL, AJ_OPT_PARAM + 6 }, \
-  { "inertia", required_argument, NULL, AJ_OPT_PARAM + 7 }, \
-  { "lmin", required_argument, NULL, AJ_OPT_PARAM + 8 }, \
-  { "lmin-fl", required_argument, NULL, AJ_OPT_PARAM + 9 }, \
-  { "lmin-ext", required_argument, NULL, AJ_OPT_PARAM + 10 }, \
-  { "theta-rest", required_argument, NULL, AJ_OPT_PARAM + 11 }, \
-  { "muscle-force", required_argument, NULL, AJ_OPT_MUSCLE_FORCE }, \
-  { "joint-range", required_argument, NULL, AJ_OPT_JOINT_RANGE }, \
-  { "stop-stiffness", required_argument, NULL, AJ_OPT_PARAM + 19 }, \
-  { "stop-damping", required_argument, NULL, AJ_OPT_PARAM + 20 }
+#define AJ_CLI_MODEL_LONGOPTS AJ_CLI_PARAM_LONGOPTS (AJ_PARAM_JOINT)
 
 /* The drive's kind and amplitude; its frequency and phase, for the tools
    that do not sweep or ignore them. */
-#define AJ_CLI_DRIVE_LONGOPTS \
-  { "drive", required_argument, NULL, AJ_OPT_DRIVE }, \
-  { "amplitude", required_argument, NULL, AJ_OPT_PARAM + 12 }
-#define AJ_CLI_FREQ_LONGOPTS \
-  { "freq", required_argument, NULL, AJ_OPT_PARAM + 13 }
-#define AJ_CLI_PHASE_LONGOPTS \
-  { "phase", required_argument, NULL, AJ_OPT_PARAM + 14 }
+#define AJ_CLI_DRIVE_LONGOPTS AJ_CLI_PARAM_LONGOPTS (AJ_PARAM_DRIVE)
+#define AJ_CLI_FREQ_LONGOPTS AJ_CLI_PARAM_LONGOPTS (AJ_PARAM_FREQ)
+#define AJ_CLI_PHASE_LONGOPTS AJ_CLI_PARAM_LONGOPTS (AJ_PARAM_PHASE)
 /* The constant activations the drive rides on (and the joint rests at). */
-#define AJ_CLI_OPPOINT_LONGOPTS \
-  { "op-fl", required_argument, NULL, AJ_OPT_PARAM + 15 }, \
-  { "op-ext", required_argument, NULL, AJ_OPT_PARAM + 16 }
+#define AJ_CLI_OPPOINT_LONGOPTS AJ_CLI_PARAM_LONGOPTS (AJ_PARAM_OPPOINT)
 /* The thresholds of the regime column. */
-#define AJ_CLI_REGIME_LONGOPTS \
-  { "pass-db", required_argument, NULL, AJ_OPT_PARAM + 17 }, \
-  { "stop-db", required_argument, NULL, AJ_OPT_PARAM + 18 }
+#define AJ_CLI_REGIME_LONGOPTS AJ_CLI_PARAM_LONGOPTS (AJ_PARAM_REGIME)
 /* Progress and notes on stderr; failed points of a grid. */
 #define AJ_CLI_QUIET_LONGOPTS \
   { "quiet", no_argument, NULL, AJ_OPT_QUIET }
@@ -143,9 +119,11 @@ struct aj_cli_key
 struct aj_cli
 {
   const char *prog;          /* the tool's name, for messages */
-  const struct option *longopts;     /* the tool's options (aj_cli_options) */
+  const struct option *longopts;     /* the tool's options (aj_cli_longopts) */
+  struct option opts[192];   /* they, the parameter groups filled in */
   int (*option) (int c, const char *arg);   /* its own, or 0 */
-  void (*usage) (int status);
+  void (*describe) (FILE *out);      /* --help's own part */
+  int help_complete;         /* describe writes all of --help */
   const struct aj_cli_key *keys;     /* its other header keys, NULL-ended */
   const char *params_where;  /* "FILE:LINE" while --params FILE is read */
   int eta_eff_from_file;     /* eta_eff came from --params */
@@ -200,15 +178,25 @@ struct aj_cli
 /* Defaults, GSL's aborting error handler off. */
 void aj_cli_init (struct aj_cli *cli, const char *prog);
 
+/* The tool's options LONGOPTS with each AJ_CLI_PARAM_LONGOPTS placeholder
+   replaced by its parameters' options, in cli->opts; they become
+   cli->longopts, for getopt_long. */
+const struct option *aj_cli_longopts (struct aj_cli *cli, const struct option *longopts);
+/* The code of the tool's long option NAME, or -1. */
+int aj_cli_code (const struct aj_cli *cli, const char *name);
+
 /* Parse the command line: each option goes to OPTION (the tool's own; it
    returns 0 for one it does not know), then to aj_cli_common; --params FILE
    is read in its place, each "key = value" line given as the option KEY
-   names (see aj_cli_params).  LONGOPTS decide the tool's options, its --help
-   (aj_cli_help) and which parameters its header writes. */
+   names (see aj_cli_params).  LONGOPTS (aj_cli_longopts) decide the tool's
+   options, its --help and which parameters its header writes.  --help
+   writes DESCRIBE's text, then (unless cli->help_complete) the record
+   protocol's for a tool with --resume and the common options the tool has
+   (aj_cli_help), and exits 0. */
 void aj_cli_options (struct aj_cli *cli, int argc, char **argv,
                      const struct option *longopts,
                      int (*option) (int c, const char *arg),
-                     void (*usage) (int status));
+                     void (*describe) (FILE *out));
 /* Apply the parameter file PATH (--params): blank lines and '#' lines
    other than "# NAME = value" (NAME letters, digits, '_') are skipped;
    "key = value" (or "key=value"), and "# NAME = value" as headers write it,
@@ -223,9 +211,8 @@ void aj_cli_params (struct aj_cli *cli, const char *path);
 int aj_cli_has (const struct aj_cli *cli, const char *name);
 
 /* Handle a common option C (returns 1), or return 0 if C is not one.
-   --help calls USAGE (0); a getopt error ('?' or ':') is a usage error. */
-int aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv,
-                   void (*usage) (int status));
+   A getopt error ('?' or ':') is a usage error. */
+int aj_cli_common (struct aj_cli *cli, int c, const char *arg, char **argv);
 
 /* After the options: apply --eta-eff, check the set, reject stray operands,
    open the output.  Exits 2 on a usage error. */

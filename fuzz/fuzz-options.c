@@ -50,11 +50,11 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
     {
       int c;
       aj_cli_init (&cli, "aj-fuzz");
-      cli.longopts = longopts;  /* to name an ambiguous prefix */
+      const struct option *opts = aj_cli_longopts (&cli, longopts);
       cli.simulates = 1;
       optind = 0;               /* GNU getopt: start over */
-      while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, longopts, NULL)) != -1)
-        if (!aj_cli_common (&cli, c, optarg, argv, usage))
+      while ((c = getopt_long (argc, argv, AJ_CLI_SHORTOPTS, opts, NULL)) != -1)
+        if (!aj_cli_common (&cli, c, optarg, argv))
           usage (AJ_EXIT_USAGE);
       /* Nothing is written: no output file, no records. */
       cli.out_path = NULL, cli.resume = 0;
