@@ -328,6 +328,37 @@ write_header (void)
   return si_columns;
 }
 
+/* Rank 0's run: compute (or hand out) the rows and write them in order. */
+static int
+write_rows (int ranks, int si_columns)
+{
+  int status;
+  (void) ranks;                 /* without MPI, one */
+  /* A row is nx lines of up to 2 + nmetrics fields of %.12g (at most 19
+     characters and a separator) and the blank line after them. */
+  aj_cli_begin_records (&cli, cli.csv ? m.x.n : m.x.n + 1,
+                        m.x.n * (20 * (2 + m.nmetrics + si_columns) + 1) + 1, 0);
+  m.row_first += cli.records_done * m.row_step;   /* --resume: the rows left */
+  row_state rs = { &m, 0, 0, 0, aj_map_rows (&m) };
+  cli.progress_unit = m.x.n;     /* progress in points, a row at a time */
+#ifdef HAVE_MPI
+  status = ranks > 1 ? aj_map_mpi_manage (&m, &cli.p, write_row, &rs)
+                     : aj_map_run (&m, &cli.p, write_row, &rs);
+  aj_map_mpi_finalize ();
+#else
+  status = aj_map_run (&m, &cli.p, write_row, &rs);
+#endif
+  if (rs.signal)
+    aj_cli_interrupted (&cli, rs.signal);
+  if (status == AJ_EINTERRUPTED)  /* inside a point: its row is not written */
+    aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
+  if (status == WRITE_FAILED)
+    return aj_cli_finish (&cli);  /* says why, exit 1 */
+  if (status)
+    aj_cli_die (&cli, status, rs.failed ? "a point failed (--strict)" : "mapping");
+  return aj_cli_finish (&cli);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -371,37 +402,13 @@ main (int argc, char **argv)
   aj_cli_ready (&cli, argc, argv);
   spec_from_options ();
   int si_columns = write_header ();
-
-  int status;
 #ifdef HAVE_MPI
   if (rank > 0)
     {
-      status = aj_map_mpi_work (&m, &cli.p);
+      int status = aj_map_mpi_work (&m, &cli.p);
       aj_map_mpi_finalize ();
       return status ? AJ_EXIT_FAIL : AJ_EXIT_OK;
     }
 #endif
-  /* A row is nx lines of up to 2 + nmetrics fields of %.12g (at most 19
-     characters and a separator) and the blank line after them. */
-  aj_cli_begin_records (&cli, cli.csv ? m.x.n : m.x.n + 1,
-                        m.x.n * (20 * (2 + m.nmetrics + si_columns) + 1) + 1, 0);
-  m.row_first += cli.records_done * m.row_step;   /* --resume: the rows left */
-  row_state rs = { &m, 0, 0, 0, aj_map_rows (&m) };
-  cli.progress_unit = m.x.n;     /* progress in points, a row at a time */
-#ifdef HAVE_MPI
-  status = ranks > 1 ? aj_map_mpi_manage (&m, &cli.p, write_row, &rs)
-                     : aj_map_run (&m, &cli.p, write_row, &rs);
-  aj_map_mpi_finalize ();
-#else
-  status = aj_map_run (&m, &cli.p, write_row, &rs);
-#endif
-  if (rs.signal)
-    aj_cli_interrupted (&cli, rs.signal);
-  if (status == AJ_EINTERRUPTED)  /* inside a point: its row is not written */
-    aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
-  if (status == WRITE_FAILED)
-    return aj_cli_finish (&cli);  /* says why, exit 1 */
-  if (status)
-    aj_cli_die (&cli, status, rs.failed ? "a point failed (--strict)" : "mapping");
-  return aj_cli_finish (&cli);
+  return write_rows (ranks, si_columns);
 }
