@@ -939,7 +939,8 @@ aj_cli_steady_options (const struct aj_cli *cli, const aj_params *p,
 
 
 /* The common part of --help, one entry an option (NULL: a heading, shown
-   when an option below it is); the tool shows the entries it has. */
+   when an option below it is; NULL text: the parameters, made from their
+   table by param_help); the tool shows the entries it has. */
 static const struct
 {
   const char *option, *text;
@@ -1126,12 +1127,7 @@ aj_cli_help (const struct aj_cli *cli, FILE *out)
         }
       if (help_lines[i].option)
         {
-          /* A tool that takes a step drive shows "drive step" for "drive". */
-          const char *opt = help_lines[i].option;
-          int shown = strcmp (opt, "drive step") == 0
-                      ? cli->step_drive && aj_cli_has (cli, "drive")
-                      : aj_cli_has (cli, opt) && !(cli->step_drive && strcmp (opt, "drive") == 0);
-          if (shown)
+          if (aj_cli_has (cli, help_lines[i].option))
             fputs (help_lines[i].text, out);
           continue;
         }
