@@ -21,12 +21,11 @@ static const char *const sweep_names[] = { "none", "up", "down", NULL };
 
 static struct aj_cli cli;
 
+/* --help's own part (the common options follow: aj_cli_options). */
 static void
-usage (int status)
+describe (FILE *out)
 {
-  if (status != AJ_EXIT_OK)
-    aj_cli_usage_error (&cli, "bad usage");
-  printf ("Usage: %s [OPTION]...\n"
+  fprintf (out, "Usage: %s [OPTION]...\n"
           "For each frequency, find the full model's periodic steady state (from\n"
           "the linear prediction's orbit, or the last point's), measure one\n"
           "period, and print it beside the linear prediction for the same drive:\n"
@@ -65,9 +64,6 @@ usage (int status)
           "      --branch-switch yes|no  follow the crossing branch at each BP (yes)\n"
           "      --max-step DS    largest step along a branch (0.05)\n\n",
           cli.prog);
-  aj_cli_help_records (stdout);
-  aj_cli_help (&cli, stdout);
-  aj_cli_exit (AJ_EXIT_OK);
 }
 
 #define NCOLS 20
@@ -319,7 +315,7 @@ main (int argc, char **argv)
   cli.simulates = 1;
   cli.records = 1;
   cli.keys = result_keys;
-  aj_cli_options (&cli, argc, argv, longopts, option, usage);
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
   double fmin = freq_min, fmax = freq_max;
   if (points > 1 && fmin > fmax)
     aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
