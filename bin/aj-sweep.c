@@ -199,6 +199,38 @@ at_value (aj_params *p, double v)
     aj_cli_die (&cli, GSL_EDOM, "setting the continued parameter");
 }
 
+/* Seeds: the attractors a sweep from the linear orbit finds on the
+   --points grid over [LO, HI] (harmonics to 32: Newton's start). */
+static int
+seed_branches (aj_cont *c, const aj_params *p, const aj_steady_options *so, double lo, double hi)
+{
+  int is_freq = strcmp (over_name, "freq") == 0;
+  aj_steady_options seed_o = *so;
+  seed_o.nharm = 32;
+  seed_o.phase = p->phase;
+  aj_point *sp = aj_point_alloc (p, &cli.sim, &seed_o);
+  if (sp == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  int status = aj_point_set_params (sp, p);
+  for (long i = 0; i < points && status == AJ_OK; i++)
+    {
+      double v = grid_value (lo, hi, i, points);
+      aj_params q = *p;
+      at_value (&q, v);
+      if (!is_freq && (status = aj_point_set_params (sp, &q)))
+        break;
+      aj_point_result res;
+      aj_cli_progress (&cli, (size_t) i, (size_t) points + 1);
+      int st = aj_point_eval (sp, q.freq, NULL, AJ_POINT_STEADY, &res);
+      if (st == AJ_EINTERRUPTED)
+        aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
+      if (st == AJ_OK && !res.steady.spins)
+        status = aj_cont_seed (c, v, res.steady.h, res.steady.nharm);
+    }
+  aj_point_free (sp);
+  return status;
+}
+
 /* --continue: every branch over the parameter, one row a point (and an
    event's row at its located value), a blank line between branches. */
 static void
@@ -216,31 +248,9 @@ continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, dou
   co.ds = fmin (co.ds, max_step);
   co.ds_min = fmin (co.ds_min, co.ds);
   aj_cont *c = aj_cont_alloc (AJ_HB_MAX_HARMONICS);
-  /* Seeds: the attractors a sweep from the linear orbit finds on the grid
-     (harmonics to 32: Newton's start). */
-  aj_steady_options seed_o = *so;
-  seed_o.nharm = 32;
-  seed_o.phase = p->phase;
-  aj_point *sp = aj_point_alloc (p, &cli.sim, &seed_o);
-  if (c == NULL || sp == NULL)
+  if (c == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
-  int status = aj_point_set_params (sp, p);
-  for (long i = 0; i < points && status == AJ_OK; i++)
-    {
-      double v = grid_value (co.min, co.max, i, points);
-      aj_params q = *p;
-      at_value (&q, v);
-      if (!is_freq && (status = aj_point_set_params (sp, &q)))
-        break;
-      aj_point_result res;
-      aj_cli_progress (&cli, (size_t) i, (size_t) points + 1);
-      int st = aj_point_eval (sp, q.freq, NULL, AJ_POINT_STEADY, &res);
-      if (st == AJ_EINTERRUPTED)
-        aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
-      if (st == AJ_OK && !res.steady.spins)
-        status = aj_cont_seed (c, v, res.steady.h, res.steady.nharm);
-    }
-  aj_point_free (sp);
+  int status = seed_branches (c, p, so, co.min, co.max);
   if (status == AJ_OK)
     status = aj_cont_run (c, p, &co, so);
   aj_cli_progress (&cli, (size_t) points + 1, (size_t) points + 1);
@@ -289,6 +299,88 @@ continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, dou
   aj_cont_free (c);
 }
 
+/* The sweep's and the continuation's options together. */
+static void
+check_options (void)
+{
+  if (points > 1 && freq_min > freq_max)
+    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", freq_min, freq_max);
+  if (!continuing && (!isnan (over_min) || !branch_switch || max_step != 0.05))
+    aj_cli_usage_error (&cli, "--over, --branch-switch and --max-step need --continue");
+  if (continuing && sweep != SWEEP_NONE)
+    aj_cli_usage_error (&cli, "--continue and --sweep exclude each other");
+  if (continuing && cli.resume)
+    aj_cli_usage_error (&cli, "--continue cannot --resume (a run of branches is one record)");
+  if (continuing && isnan (over_min))
+    {
+      if (!(freq_min < freq_max))
+        aj_cli_usage_error (&cli, "--continue over freq needs --fmin below --fmax");
+      over_min = freq_min, over_max = freq_max;
+    }
+}
+
+/* The sweep: one row a frequency, in the order swept. */
+static void
+sweep_rows (aj_point *pt, const aj_steady_options *so, double theta_star)
+{
+  /* With --tau the frequency in hertz follows, as a last column. */
+  aj_cli_columns (&cli, isnan (cli.tau) ? "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg "
+                        "phase1_deg thd lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err "
+                        "dc_deg lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet"
+                        : "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
+                        "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg "
+                        "lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet freq_hz");
+  aj_cli_begin_records (&cli, 1, (NCOLS + 1) * 20 + 1, 1);
+  double phase_prev = NAN, lin_phase_prev = NAN;
+  if (cli.records_done)
+    resumed_phases (cli.resumed, &phase_prev, &lin_phase_prev);
+  int failed = 0, status;
+  double fmin = freq_min, fmax = freq_max;
+  /* A sweep's start is the orbit of the row before: a resumed sweep finds
+     the rows already written again (unprinted) to reach it. */
+  unsigned what = AJ_POINT_LINEAR | AJ_POINT_STEADY | (sweep != SWEEP_NONE ? AJ_POINT_FOLLOW : 0);
+  for (long i = sweep != SWEEP_NONE ? 0 : (long) cli.records_done; i < points; i++)
+    {
+      long j = sweep == SWEEP_DOWN ? points - 1 - i : i;   /* the grid's index */
+      double f = points == 1 ? fmin : fmin * pow (fmax / fmin, (double) j / (double) (points - 1));
+      double row[NCOLS];
+      aj_point_result res;
+      const aj_steady *st = &res.steady;
+      aj_cli_progress (&cli, (size_t) i, (size_t) points);
+      status = aj_point_eval (pt, f, NULL, what, &res);
+      if (status == AJ_EINTERRUPTED)  /* no result: the row is not written */
+        aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
+      if (i < (long) cli.records_done)
+        continue;               /* written before --resume: only its orbit is wanted */
+      if (status)
+        {
+          aj_cli_warn (&cli, "f = %g: %s", f, aj_strerror (status));
+          failed = 1;
+          for (int k = 0; k < NCOLS; k++)
+            row[k] = NAN;
+          row[0] = f;
+          if (status == AJ_EUNSTABLE)
+            row[NCOLS - 1] = st->floquet_max;
+          if (status == AJ_ELEAVES)   /* how soon it left */
+            row[NCOLS - 3] = (double) st->periods;
+        }
+      else
+        measured_row (&res, f, theta_star, so->nharm, &phase_prev, &lin_phase_prev, row);
+      for (int k = 0; k < NCOLS; k++)
+        aj_cli_field (&cli, row[k]);
+      if (!isnan (cli.tau))
+        aj_cli_field (&cli, aj_cli_hz (&cli, f));
+      aj_cli_end_row (&cli);
+      int sig = aj_cli_end_record (&cli);
+      if (sig)
+        aj_cli_interrupted (&cli, sig);
+      if (cli.write_errno)
+        break;                  /* aj_cli_finish says why */
+      if (failed && cli.strict)
+        aj_cli_die (&cli, status, "a point failed (--strict)");
+    }
+}
+
 /* Header keys that are results, not settings. */
 static const struct aj_cli_key result_keys[] = { { "theta_star_deg", 0 }, { NULL, 0 } };
 
@@ -316,21 +408,8 @@ main (int argc, char **argv)
   cli.records = 1;
   cli.keys = result_keys;
   aj_cli_options (&cli, argc, argv, longopts, option, describe);
+  check_options ();
   double fmin = freq_min, fmax = freq_max;
-  if (points > 1 && fmin > fmax)
-    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", fmin, fmax);
-  if (!continuing && (!isnan (over_min) || !branch_switch || max_step != 0.05))
-    aj_cli_usage_error (&cli, "--over, --branch-switch and --max-step need --continue");
-  if (continuing && sweep != SWEEP_NONE)
-    aj_cli_usage_error (&cli, "--continue and --sweep exclude each other");
-  if (continuing && cli.resume)
-    aj_cli_usage_error (&cli, "--continue cannot --resume (a run of branches is one record)");
-  if (continuing && isnan (over_min))
-    {
-      if (!(fmin < fmax))
-        aj_cli_usage_error (&cli, "--continue over freq needs --fmin below --fmax");
-      over_min = fmin, over_max = fmax;
-    }
   aj_cli_ready (&cli, argc, argv);
 
   aj_params p = cli.p;
@@ -377,61 +456,7 @@ main (int argc, char **argv)
       aj_point_free (pt);
       return aj_cli_finish (&cli);
     }
-  /* With --tau the frequency in hertz follows, as a last column. */
-  aj_cli_columns (&cli, isnan (cli.tau) ? "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg "
-                        "phase1_deg thd lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err "
-                        "dc_deg lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet"
-                        : "freq p2p_deg bias_deg ext_deg fl_deg amp1_deg phase1_deg thd "
-                        "lin_p2p_deg lin_amp1_deg lin_phase1_deg regime amp1_err dc_deg "
-                        "lin_dc_deg amp2_deg lin_amp2_deg periods spins floquet freq_hz");
-  aj_cli_begin_records (&cli, 1, (NCOLS + 1) * 20 + 1, 1);
-  double phase_prev = NAN, lin_phase_prev = NAN;
-  if (cli.records_done)
-    resumed_phases (cli.resumed, &phase_prev, &lin_phase_prev);
-  int failed = 0;
-  /* A sweep's start is the orbit of the row before: a resumed sweep finds
-     the rows already written again (unprinted) to reach it. */
-  unsigned what = AJ_POINT_LINEAR | AJ_POINT_STEADY | (sweep != SWEEP_NONE ? AJ_POINT_FOLLOW : 0);
-  for (long i = sweep != SWEEP_NONE ? 0 : (long) cli.records_done; i < points; i++)
-    {
-      long j = sweep == SWEEP_DOWN ? points - 1 - i : i;   /* the grid's index */
-      double f = points == 1 ? fmin : fmin * pow (fmax / fmin, (double) j / (double) (points - 1));
-      double row[NCOLS];
-      aj_point_result res;
-      const aj_steady *st = &res.steady;
-      aj_cli_progress (&cli, (size_t) i, (size_t) points);
-      status = aj_point_eval (pt, f, NULL, what, &res);
-      if (status == AJ_EINTERRUPTED)  /* no result: the row is not written */
-        aj_cli_interrupted (&cli, *aj_cli_stop_flag ());
-      if (i < (long) cli.records_done)
-        continue;               /* written before --resume: only its orbit is wanted */
-      if (status)
-        {
-          aj_cli_warn (&cli, "f = %g: %s", f, aj_strerror (status));
-          failed = 1;
-          for (int k = 0; k < NCOLS; k++)
-            row[k] = NAN;
-          row[0] = f;
-          if (status == AJ_EUNSTABLE)
-            row[NCOLS - 1] = st->floquet_max;
-          if (status == AJ_ELEAVES)   /* how soon it left */
-            row[NCOLS - 3] = (double) st->periods;
-        }
-      else
-        measured_row (&res, f, theta_star, so.nharm, &phase_prev, &lin_phase_prev, row);
-      for (int k = 0; k < NCOLS; k++)
-        aj_cli_field (&cli, row[k]);
-      if (!isnan (cli.tau))
-        aj_cli_field (&cli, aj_cli_hz (&cli, f));
-      aj_cli_end_row (&cli);
-      int sig = aj_cli_end_record (&cli);
-      if (sig)
-        aj_cli_interrupted (&cli, sig);
-      if (cli.write_errno)
-        break;                  /* aj_cli_finish says why */
-      if (failed && cli.strict)
-        aj_cli_die (&cli, status, "a point failed (--strict)");
-    }
+  sweep_rows (pt, &so, theta_star);
   aj_cli_progress (&cli, (size_t) points, (size_t) points);
   aj_point_free (pt);
   return aj_cli_finish (&cli);

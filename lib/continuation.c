@@ -808,6 +808,112 @@ by_arclength (const void *a, const void *b)
   return x < y ? -1 : x > y;
 }
 
+/* A step from A into B, DS halved until one converges: B corrected, its
+   harmonics grown, measured; *END, when not -1, the reason the branch
+   ends instead (no step converges, or too many harmonics). */
+static int
+advance (aj_cont *c, state *a, state *b, double *ds, int *grew, int *end)
+{
+  *end = -1;
+  for (;;)
+    {
+      int status = step (c, a, *ds, b);
+      if (status == AJ_ENOBALANCE || status == GSL_EDOM)
+        {
+          if ((*ds /= 2) < c->o.ds_min)
+            {
+              *end = AJ_BRANCH_STALLS;
+              return AJ_OK;
+            }
+          continue;
+        }
+      if (status || (status = grow (c, a, b, grew)))
+        return status;
+      if (top2 (b->z, b->h) > c->acc / 2)
+        {
+          *end = AJ_BRANCH_HARMONICS;   /* b is not within the accuracy */
+          return AJ_OK;
+        }
+      c->coarse = !(a->st.floquet_max <= COARSE_MULTIPLIER);
+      status = measure (c, b);
+      c->coarse = 0;
+      return status;
+    }
+}
+
+/* The events between A and B (DS apart), located, in order: *NEV in EV. */
+static int
+events_between (aj_cont *c, const state *a, const state *b, double ds, struct event ev[],
+                size_t *nev)
+{
+  *nev = 0;
+  for (int k = 0; k < NTESTS; k++)
+    {
+      int change = k == TEST_BP ? a->bp_sign != b->bp_sign
+                                : (a->test[k] < 0) != (b->test[k] < 0)
+                                  && !isnan (a->test[k]) && !isnan (b->test[k]);
+      /* a PD or NS only where the multipliers are resolved at an end */
+      if (!change || (k >= TEST_PD && !(fmin (a->st.floquet_max, b->st.floquet_max)
+                                        <= EVENT_MULTIPLIER_TOL / FLOQUET_REL_TOL)))
+        continue;
+      ev[*nev].test = k;
+      int status = locate (c, a, b, ds, k, 0, &ev[*nev].s, &ev[*nev].at);
+      if (status)
+        return status;
+      if (genuine (&ev[*nev].s, k))
+        ++*nev;
+    }
+  qsort (ev, *nev, sizeof *ev, by_arclength);
+  return AJ_OK;
+}
+
+/* B at the range's end when the step from A (DS) crossed it: *AT its
+   arclength (INFINITY when it did not). */
+static int
+range_end (aj_cont *c, const state *a, state *b, double ds, double *at)
+{
+  double u = b->z[2 * b->h + 1], bound = u > 1 ? 1 : u < 0 ? 0 : NAN;
+  *at = INFINITY;
+  if (isnan (bound))
+    return AJ_OK;
+  state *e = malloc (sizeof *e);
+  if (e == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  int status = locate (c, a, b, ds, -1, bound, e, at);
+  if (status == AJ_OK)
+    *b = *e;
+  free (e);
+  return status;
+}
+
+/* The events before END_AT as BRANCH's rows (BR counts them); a BP found
+   before, other than FROM_BP, ends the branch: *JOINED. */
+static int
+store_events (aj_cont *c, const struct event ev[], size_t nev, double end_at, unsigned branch,
+              aj_cont_branch *br, long from_bp, int *joined)
+{
+  *joined = 0;
+  for (size_t i = 0; i < nev && ev[i].at <= end_at && !leaves (c, &ev[i].s); i++)
+    {
+      int status = store (c, &ev[i].s, branch, test_event[ev[i].test]);
+      if (status)
+        return status;
+      br->events++;
+      if (ev[i].test != TEST_BP)
+        continue;
+      long k = known_bp (c, &ev[i].s);
+      if (k >= 0 && k != from_bp)
+        {
+          *joined = 1;
+          c->bp_done[k] = 1;
+          return AJ_OK;
+        }
+      if (k < 0 && (status = add_bp (c, &ev[i].s, 0)))
+        return status;
+    }
+  return AJ_OK;
+}
+
 /* Follow the branch from START (its tangent the direction) as branch
    number BRANCH, storing START and every point after it. */
 static int
@@ -816,7 +922,8 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
   if (reserve (&c->br, &c->brcap, c->nbr + 1, sizeof *c->br))
     AJ_FAIL (GSL_ENOMEM);
   aj_cont_branch *br = &c->br[c->nbr++];
-  *br = (aj_cont_branch) { .start = from, .first = c->npts, .value = value_of (c, start->z[2 * start->h + 1]) };
+  *br = (aj_cont_branch) { .start = from, .first = c->npts, .end = AJ_BRANCH_POINTS,
+                           .value = value_of (c, start->z[2 * start->h + 1]) };
   state *a = malloc (sizeof *a), *b = malloc (sizeof *b);
   struct event *ev = malloc (NTESTS * sizeof *ev);
   int status = a && b && ev ? AJ_OK : aj__fail (GSL_ENOMEM);
@@ -826,135 +933,46 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
   if ((status = store (c, a, branch, AJ_EVENT_NONE)))
     goto done;
   double ds = c->o.ds;
-  size_t count = 1;
-  br->end = AJ_BRANCH_POINTS;
-  while (count < c->o.max_points)
+  for (size_t count = 1; count < c->o.max_points; count++)
     {
-      status = step (c, a, ds, b);
-      if (status == AJ_ENOBALANCE || status == GSL_EDOM)
+      int grew, end, joined;
+      size_t nev;
+      double end_at;
+      if ((status = advance (c, a, b, &ds, &grew, &end)) || end >= 0)
         {
-          ds /= 2;
-          if (ds < c->o.ds_min)
-            {
-              br->end = AJ_BRANCH_STALLS;
-              status = AJ_OK;
-              break;
-            }
-          continue;
-        }
-      if (status)
-        break;
-      int grew;
-      if ((status = grow (c, a, b, &grew)))
-        break;
-      if (top2 (b->z, b->h) > c->acc / 2)
-        {
-          br->end = AJ_BRANCH_HARMONICS;   /* b is not within the accuracy */
+          if (end >= 0)
+            br->end = (aj_branch_end) end;
           break;
         }
-      c->coarse = !(a->st.floquet_max <= COARSE_MULTIPLIER);
-      status = measure (c, b);
-      c->coarse = 0;
-      if (status)
-        break;
-      size_t m = 2 * b->h + 1;
-      /* Events between a and b, in order. */
-      size_t nev = 0;
-      for (int k = 0; k < NTESTS; k++)
-        {
-          int change = k == TEST_BP ? a->bp_sign != b->bp_sign
-                                    : (a->test[k] < 0) != (b->test[k] < 0)
-                                      && !isnan (a->test[k]) && !isnan (b->test[k]);
-          /* a PD or NS only where the multipliers are resolved at an end */
-          if (!change || (k >= TEST_PD && !(fmin (a->st.floquet_max, b->st.floquet_max)
-                                            <= EVENT_MULTIPLIER_TOL / FLOQUET_REL_TOL)))
-            continue;
-          ev[nev].test = k;
-          if ((status = locate (c, a, b, ds, k, 0, &ev[nev].s, &ev[nev].at)))
-            break;
-          if (genuine (&ev[nev].s, k))
-            nev++;
-        }
+      status = events_between (c, a, b, ds, ev, &nev);
       if (status && status != GSL_ENOMEM)
         {
-          /* an event that could not be located: try a smaller step */
-          ds /= 2;
+          /* an event that could not be located: a smaller step */
           status = AJ_OK;
-          if (ds < c->o.ds_min)
+          count--;
+          if ((ds /= 2) < c->o.ds_min)
             {
               br->end = AJ_BRANCH_STALLS;
               break;
             }
           continue;
         }
-      if (status)
+      if (status || (status = range_end (c, a, b, ds, &end_at))
+          || (status = store_events (c, ev, nev, end_at, branch, br, from_bp, &joined)))
         break;
-      qsort (ev, nev, sizeof *ev, by_arclength);
-      /* The range's end inside this step ends the branch there. */
-      double u = b->z[m], bound = u > 1 ? 1 : u < 0 ? 0 : NAN;
-      double end_at = INFINITY;
-      state *endp = NULL;
-      if (!isnan (bound))
+      if (joined || leaves (c, b))
         {
-          endp = b;
-          state *e = malloc (sizeof *e);
-          if (e == NULL)
-            {
-              status = aj__fail (GSL_ENOMEM);
-              break;
-            }
-          if ((status = locate (c, a, b, ds, -1, bound, e, &end_at)) == AJ_OK)
-            *b = *e;
-          free (e);
-          if (status)
-            break;
-        }
-      int joined = 0;
-      for (size_t i = 0; i < nev && ev[i].at <= end_at; i++)
-        {
-          if (leaves (c, &ev[i].s))
-            break;
-          if ((status = store (c, &ev[i].s, branch, test_event[ev[i].test])))
-            goto done;
-          br->events++;
-          if (ev[i].test == TEST_BP)
-            {
-              long k = known_bp (c, &ev[i].s);
-              if (k >= 0 && k != from_bp)
-                {
-                  joined = 1;
-                  c->bp_done[k] = 1;
-                  break;
-                }
-              if (k < 0 && (status = add_bp (c, &ev[i].s, 0)))
-                goto done;
-            }
-        }
-      if (joined)
-        {
-          br->end = AJ_BRANCH_JOINS;
-          break;
-        }
-      if (leaves (c, b))
-        {
-          br->end = AJ_BRANCH_LEAVES;
+          br->end = joined ? AJ_BRANCH_JOINS : AJ_BRANCH_LEAVES;
           break;
         }
       if ((status = store (c, b, branch, AJ_EVENT_NONE)))
         break;
-      count++;
-
-      if (endp)
+      if (isfinite (end_at) || (count >= 10 && same_point (b->z, b->h, start->z, start->h, ds)))
         {
-          br->end = AJ_BRANCH_RANGE;
+          br->end = isfinite (end_at) ? AJ_BRANCH_RANGE : AJ_BRANCH_CLOSED;
           break;
         }
-      if (count > 10 && same_point (b->z, b->h, start->z, start->h, ds))
-        {
-          br->end = AJ_BRANCH_CLOSED;
-          break;
-        }
-      /* Step control: grow while Newton is easy and the turn gentle. */
+      /* Step control: grow while the harmonics hold. */
       ds = fmin (ds * (grew ? 1 : 1.4), c->o.ds_max);
       state *t = a;
       a = b, b = t;
