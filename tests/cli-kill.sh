@@ -5,7 +5,9 @@
 . "$top_srcdir/tests/lib.sh"
 
 MAP="--x mu_m:0.1:10:30 --y freq:0.01:100:30 --quiet"
-SWEEP="--points 150 --quiet"
+# the sweep integrates: auto's harmonic balance ends it in 0.1 s, before
+# most signals would land
+SWEEP="--points 150 --quiet --method integrate"
 # The moments are drawn from a seed printed here, so a failure can be
 # replayed with AJ_KILL_SEED.
 seed=${AJ_KILL_SEED:-$(date +%s)}

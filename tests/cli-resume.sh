@@ -7,9 +7,11 @@
 . "$top_srcdir/tests/lib.sh"
 
 # Big enough to take a few seconds on one core, so that a signal lands
-# mid-run; --threads 1 keeps the timing predictable.
+# mid-run; --threads 1 keeps the timing predictable.  The sweep integrates:
+# auto's harmonic balance finishes its 300 points in 0.1 s, before the
+# signal (2.7 s integrating).
 MAP="--x eta_p:0.01:1000:40 --y freq:0.01:100:40 --metric p2p,bias --accuracy 1e-6 --threads 1"
-SWEEP="--points 300 --accuracy 1e-7"
+SWEEP="--points 300 --accuracy 1e-7 --method integrate"
 
 "$BIN/aj-map" $MAP -o "$TMP/map-ref" 2> /dev/null
 ok $? "reference map"
