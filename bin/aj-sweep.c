@@ -256,8 +256,7 @@ continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, dou
   aj_cli_progress (&cli, (size_t) points + 1, (size_t) points + 1);
   if (status)
     aj_cli_die (&cli, status, "continuing");
-  if (is_freq && (status = aj_point_set_params (pt, p)))
-    aj_cli_die (&cli, status, "linearising");
+  /* (over freq the point keeps the linearisation main made) */
   for (size_t b = 0; b < aj_cont_branches (c); b++)
     {
       const aj_cont_branch *br = aj_cont_branch_get (c, b);

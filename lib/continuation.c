@@ -205,10 +205,7 @@ aj_cont_seed (aj_cont *c, double value, const aj_harmonic h[], size_t nharm)
   seed *s = &c->seeds[c->nseeds++];
   s->value = value;
   s->nharm = nharm;
-  /* harmonics relative to sin (n tau): theta = a cos + b sin, a = cos_coef */
-  s->x[0] = h[0].cos_coef;
-  for (size_t k = 1; k <= nharm; k++)
-    s->x[2 * k - 1] = h[k].cos_coef, s->x[2 * k] = h[k].sin_coef;
+  aj__hb_from_harmonics (h, nharm, 0, s->x);   /* relative to P's own phase */
   return AJ_OK;
 }
 
@@ -988,16 +985,15 @@ done:
 
 /* ---------------------------------------------------------- the starts */
 
-/* Newton at fixed u from S->z (its harmonics grown as needed). */
+/* Newton at fixed u from S->z (its harmonics grown as needed), and its
+   tangent oriented along +u; not measured. */
 static int
 natural (aj_cont *c, state *s)
 {
-  size_t w = 2 * s->h + 2;
-  double e[ZMAX] = { 0 };
-  e[w - 1] = 1;
+  double e[ZMAX];
   for (;;)
     {
-      w = 2 * s->h + 2;
+      size_t w = 2 * s->h + 2;
       memset (e, 0, sizeof e);
       e[w - 1] = 1;
       double zp[ZMAX];
@@ -1008,7 +1004,7 @@ natural (aj_cont *c, state *s)
       if (status)
         return status;
       if (!(top2 (s->z, s->h) > c->acc / 2))
-        return measure (c, s);
+        return AJ_OK;
       if (s->h >= c->hmax)
         AJ_FAIL (AJ_ENOBALANCE);   /* not within the accuracy */
       size_t h = s->h + (s->h / 2 > 2 ? s->h / 2 : 2);
@@ -1048,16 +1044,12 @@ on_branch (aj_cont *c, const state *s)
   return found;
 }
 
-/* The tangent at S of a start: along +u (DIR 1) or -u (-1). */
-static int
-start_tangent (aj_cont *c, state *s, int dir)
+/* A start's tangent (natural's, along +u) turned to point along +u
+   (DIR 1) or -u (-1). */
+static void
+start_direction (state *s, int dir)
 {
   size_t w = 2 * s->h + 2;
-  double e[ZMAX] = { 0 };
-  e[w - 1] = 1;
-  int status = tangent (c, s, e);
-  if (status)
-    return status;
   if (dir * s->t[w - 1] < 0)
     {
       for (size_t i = 0; i < w; i++)
@@ -1065,7 +1057,6 @@ start_tangent (aj_cont *c, state *s, int dir)
       s->bp_sign = -s->bp_sign;   /* det [R_x R_u; t'] is linear in t */
     }
   s->test[TEST_LP] = s->t[w - 1];
-  return AJ_OK;
 }
 
 /* The orbit at an end of the range by harmonic balance from the linear
@@ -1092,7 +1083,8 @@ solve_end (aj_cont *c, double u, state *s)
     c->ratio = n / h;
   memcpy (s->z, x, (2 * h + 1) * sizeof *x);
   s->z[2 * h + 1] = u;
-  return natural (c, s);
+  status = natural (c, s);
+  return status ? status : measure (c, s);
 }
 
 /* Both branches leaving the branch point BP along the null vector of
@@ -1167,11 +1159,10 @@ follow_start (aj_cont *c, state *s, int dir, aj_branch_start from, unsigned *bra
 {
   if (c->nbr >= c->o.max_branches)
     return AJ_OK;
-  int status = start_tangent (c, s, dir ? dir : -1);
-  if (status)
-    return status;
+  start_direction (s, dir ? dir : -1);
   size_t first = c->npts;
-  if ((status = follow (c, s, ++*branch, from, -1)) || dir)
+  int status = follow (c, s, ++*branch, from, -1);
+  if (status || dir)
     return status;
   /* reverse the first half in place; then go on from the seed along +u */
   size_t last = c->npts - 1;
@@ -1191,8 +1182,8 @@ follow_start (aj_cont *c, state *s, int dir, aj_branch_start from, unsigned *bra
   if (t == NULL)
     AJ_FAIL (GSL_ENOMEM);
   *t = *s;
-  if ((status = start_tangent (c, t, 1)) == AJ_OK)
-    status = follow (c, t, *branch, from, -1);
+  start_direction (t, 1);
+  status = follow (c, t, *branch, from, -1);
   free (t);
   aj_cont_branch *br = &c->br[c->nbr - 1];
   br->first = back.first;
@@ -1252,7 +1243,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
       s->n = samples (c, s->h);
       memcpy (s->z, sd->x, (2 * s->h + 1) * sizeof *s->z);
       s->z[2 * s->h + 1] = u;
-      if (natural (c, s) != AJ_OK || leaves (c, s) || on_branch (c, s))
+      if (natural (c, s) != AJ_OK || measure (c, s) != AJ_OK || leaves (c, s) || on_branch (c, s))
         continue;
       status = follow_start (c, s, 0, AJ_BRANCH_FROM_SEED, &branch);
     }

@@ -935,6 +935,18 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
 
 /* ---------------------------------------------------------- steady state */
 
+void
+aj__hb_from_harmonics (const aj_harmonic h[], size_t nharm, double shift, double x[])
+{
+  /* theta_k = amp sin (k (tau - shift) + phase) = a cos k tau + b sin k tau */
+  x[0] = h[0].cos_coef;
+  for (size_t k = 1; k <= nharm; k++)
+    {
+      double phi = h[k].phase - (double) k * shift, amp = h[k].amp;
+      x[2 * k - 1] = amp * sin (phi), x[2 * k] = amp * cos (phi);
+    }
+}
+
 /* aj_hb_steady, QUICK as for solve. */
 static int
 steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o, const aj_steady_options *so,
@@ -949,15 +961,7 @@ steady (aj_hb *hb, const aj_params *p, const aj_hb_options *o, const aj_steady_o
   double start[2 * AJ_MAX_HARMONICS + 1];
   if (so->hb_start != NULL)
     {
-      /* An orbit's harmonics relative to sin (n (w t + so->phase)) as the
-         series in tau = w t + p->phase: theta_k = amp sin (k tau + phi). */
-      double shift = p->phase - so->phase;
-      start[0] = so->hb_start[0].cos_coef;
-      for (size_t k = 1; k <= so->nharm; k++)
-        {
-          double phi = so->hb_start[k].phase - (double) k * shift, amp = so->hb_start[k].amp;
-          start[2 * k - 1] = amp * sin (phi), start[2 * k] = amp * cos (phi);
-        }
+      aj__hb_from_harmonics (so->hb_start, so->nharm, p->phase - so->phase, start);
       ho.start = start;
       ho.start_nharm = so->nharm;
     }

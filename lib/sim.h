@@ -75,6 +75,10 @@ int aj__hb_eval (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double
 int aj__hb_adopt (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[]);
 int aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *out,
                     unsigned long *evals);
+/* The series X (aj_hb_residual's layout) of an orbit's harmonics 0..NHARM
+   relative to sin (n (w t + phase0)), for a series in tau = w t + phase,
+   SHIFT = phase - phase0. */
+void aj__hb_from_harmonics (const aj_harmonic h[], size_t nharm, double shift, double x[]);
 /* The series last solved for or adopted (NULL if none), and its size. */
 const double *aj__hb_series (const aj_hb *hb, size_t *h, size_t *n);
 /* The samples for H harmonics at RATIO samples a harmonic (a power of two). */

@@ -8,32 +8,31 @@ ok $? "examples/minimal runs"
 grep -q '^k 2002$' "$TMP/minimal" && grep -q '^regime 1$' "$TMP/minimal"
 ok $? "examples/minimal prints k = 2002, regime 1"
 
+# png FILE BYTES: a PNG signature and more than BYTES (an empty canvas is less)
+png () {
+  [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ] && [ "$(wc -c < "$1")" -gt "$2" ]
+}
+
 if [ -n "${GNUPLOT:-}" ] && command -v "$GNUPLOT" > /dev/null; then
   run aj-bode -o "$TMP/bode.dat"
   ok $status "aj-bode for the plot"
   "$GNUPLOT" -e "datafile='$TMP/bode.dat'; outfile='$TMP/bode.png'" \
     "$top_srcdir/examples/bode.gp" 2> "$TMP/gp.err"
   ok $(( $? || $(wc -c < "$TMP/gp.err") )) "bode.gp runs without complaint"
-  # A PNG signature and more than an empty canvas.
-  sig=$(head -c 4 "$TMP/bode.png" | od -An -c | tr -d ' ')
-  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/bode.png")" -gt 10000 ]
+  png "$TMP/bode.png" 10000
   ok $? "bode.png is a non-trivial PNG"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/sweep.sh" "$TMP/sweep" 2> "$TMP/sw.err"
   ok $(( $? || $(wc -c < "$TMP/sw.err") )) "examples/sweep.sh runs without complaint"
   ok $(( $(ls "$TMP"/sweep/sweep-*.dat | wc -l) != 4 )) "four sweeps written"
-  sig=$(head -c 4 "$TMP/sweep/sweep.png" | od -An -c | tr -d ' ')
-  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/sweep/sweep.png")" -gt 20000 ]
+  png "$TMP/sweep/sweep.png" 20000
   ok $? "sweep.png is a non-trivial PNG"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/frc.sh" "$TMP/frc" 2> "$TMP/frc.err"
   ok $(( $? || $(wc -c < "$TMP/frc.err") )) "examples/frc.sh runs without complaint"
-  sig=$(head -c 4 "$TMP/frc/frc.png" | od -An -c | tr -d ' ')
-  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/frc/frc.png")" -gt 20000 ] \
-    && [ "$(grep -c '^# branch = ' "$TMP/frc/frc.dat")" -ge 4 ]
+  png "$TMP/frc/frc.png" 20000 && [ "$(grep -c '^# branch = ' "$TMP/frc/frc.dat")" -ge 4 ]
   ok $? "frc.png is a non-trivial PNG, of four branches or more"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/joints.sh" "$TMP/joints" 2> "$TMP/jt.err"
   ok $(( $? || $(wc -c < "$TMP/jt.err") )) "examples/joints.sh runs without complaint"
-  sig=$(head -c 4 "$TMP/joints/joints.png" | od -An -c | tr -d ' ')
-  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/joints/joints.png")" -gt 20000 ]
+  png "$TMP/joints/joints.png" 20000
   ok $? "joints.png is a non-trivial PNG"
 else
   skip "aj-bode for the plot" "gnuplot not found"
@@ -46,12 +45,6 @@ else
   skip "frc.png" "gnuplot not found"
   skip "examples/joints.sh" "gnuplot not found"
   skip "joints.png" "gnuplot not found"
-  AJ_BIN="$BIN" sh "$top_srcdir/examples/frc.sh" "$TMP/frc" 2> "$TMP/frc.err"
-  ok $(( $? || $(wc -c < "$TMP/frc.err") )) "examples/frc.sh runs without complaint"
-  sig=$(head -c 4 "$TMP/frc/frc.png" | od -An -c | tr -d ' ')
-  [ "$sig" = "211PNG" ] && [ "$(wc -c < "$TMP/frc/frc.png")" -gt 20000 ] \
-    && [ "$(grep -c '^# branch = ' "$TMP/frc/frc.dat")" -ge 4 ]
-  ok $? "frc.png is a non-trivial PNG, of four branches or more"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/joints.sh" "$TMP/joints" 2> "$TMP/jt.err"
 fi
 # The worked joints' numbers, in hertz: the robot joint's tau is 0.5 s, so
