@@ -71,6 +71,12 @@ struct aj_hb
   unsigned long evals;
   unsigned long budget;         /* evals at most (0: no limit; the automatic trial's) */
   double top, tres, alias;      /* the last evaluation's criteria, rad */
+  /* The variational equation's coefficients T_theta / J and T_omega / J
+     at GRID uniform samples of the period (0: none), on the series GRID_X
+     of GRID_H harmonics of the workspace's model: kept from the last full
+     evaluation, so that a solved orbit's multipliers cost few torques. */
+  double *grid_a2, *grid_a3, *grid_x;   /* 2 nmax, 2 nmax, 2 hmax + 1 */
+  size_t grid, grid_h;
 };
 
 void
@@ -125,7 +131,9 @@ aj_hb_alloc (size_t hmax)
   int ok = hb->buf && hb->spec && hb->g_theta && hb->g_omega;
   for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++)
     ok &= (*arrays[i] = malloc (n * sizeof (double))) != NULL;
-  double **vectors[] = { &hb->x, &hb->r, &hb->dx, &hb->xt, &hb->xlin };
+  ok &= (hb->grid_a2 = malloc (2 * n * sizeof (double))) != NULL;
+  ok &= (hb->grid_a3 = malloc (2 * n * sizeof (double))) != NULL;
+  double **vectors[] = { &hb->x, &hb->r, &hb->dx, &hb->xt, &hb->xlin, &hb->grid_x };
   for (size_t i = 0; i < sizeof vectors / sizeof *vectors; i++)
     ok &= (*vectors[i] = calloc (m, sizeof (double))) != NULL;
   ok &= (hb->jac = malloc (m * m * sizeof *hb->jac)) != NULL;
@@ -167,7 +175,8 @@ aj_hb_free (aj_hb *hb)
   fftw_free (hb->g_theta);
   fftw_free (hb->g_omega);
   double *arrays[] = { hb->theta, hb->omega, hb->accel, hb->torque, hb->d_theta,
-                       hb->d_omega, hb->u[0], hb->u[1], hb->x, hb->r, hb->dx, hb->xt, hb->jac, hb->sine, hb->xlin };
+                       hb->d_omega, hb->u[0], hb->u[1], hb->x, hb->r, hb->dx, hb->xt, hb->jac, hb->sine, hb->xlin,
+                       hb->grid_a2, hb->grid_a3, hb->grid_x };
   for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++)
     free (arrays[i]);
   free (hb->perm);
@@ -265,6 +274,40 @@ set_size (aj_hb *hb, size_t h, size_t n)
   sample_drive (hb);
 }
 
+/* The torque's derivatives at the samples, as the variational equation's
+   coefficients on the grid, for the series X.  HALVES: only the odd
+   samples are new, the even ones those of the grid kept at half the
+   samples (for the same X: else the grid is dropped). */
+static void
+keep_grid (aj_hb *hb, const double x[], int halves)
+{
+  size_t n = hb->n, m = 2 * hb->h + 1;
+  double inv = 1 / hb->p.inertia, *a2 = hb->grid_a2, *a3 = hb->grid_a3;
+  if (halves)
+    {
+      if (!(2 * hb->grid == n && hb->grid_h == hb->h
+            && memcmp (hb->grid_x, x, m * sizeof *x) == 0))
+        {
+          hb->grid = 0;
+          return;
+        }
+      /* spread in place from the top: entry j / 2 is still the old one */
+      for (size_t j = n; j-- > 0;)
+        if (j % 2)
+          a2[j] = hb->d_theta[j] * inv, a3[j] = hb->d_omega[j] * inv;
+        else
+          a2[j] = a2[j / 2], a3[j] = a3[j / 2];
+    }
+  else
+    {
+      for (size_t j = 0; j < n; j++)
+        a2[j] = hb->d_theta[j] * inv, a3[j] = hb->d_omega[j] * inv;
+      memcpy (hb->grid_x, x, m * sizeof *x);
+      hb->grid_h = hb->h;
+    }
+  hb->grid = n;
+}
+
 /* R = coefficients of J theta-double-dot - T at X, and (JAC not NULL) dR/dX;
    *TRES (when not NULL) the largest |J theta-double-dot - T| at the samples.
    With EVEN (and no JAC), the torque at the even samples is EVEN[j / 2],
@@ -291,6 +334,7 @@ evaluate_known (aj_hb *hb, const double x[], double r[], double *jac, double *tr
       hb->torque[j] = tq.torque, hb->d_theta[j] = tq.d_theta, hb->d_omega[j] = tq.d_omega;
       hb->evals++;
     }
+  keep_grid (hb, x, even != NULL);
   if (tres)
     {
       synthesise (hb, x, 2, jw2, hb->accel);
@@ -341,7 +385,7 @@ check_params (aj_hb *hb, const aj_params *p)
   if (status)
     return status;
   if (memcmp (&hb->p, p, sizeof *p) != 0)
-    hb->n_drive = 0;
+    hb->n_drive = 0, hb->grid = 0;
   hb->p = *p;
   return AJ_OK;
 }
@@ -772,20 +816,6 @@ expm2 (const double wm[4], double e[4])
   e[0] = f0 + f1 * b0, e[1] = f1 * wm[1], e[2] = f1 * wm[2], e[3] = f0 + f1 * b3;
 }
 
-/* A(t) = [[0, 1], [T_theta / J, T_omega / J]] on the orbit at tau. */
-static void
-variational_matrix (aj_hb *hb, double tau, double a[4])
-{
-  double d[3], A[2], w = AJ_TWO_PI * hb->p.freq;
-  series_at (hb, tau, d);
-  aj__drive_at_phase (&hb->p, hb->p.amplitude, tau, A);
-  double u[2] = { aj__clip (A[0]), aj__clip (A[1]) };
-  aj_torque tq;
-  aj_model_torque (&hb->p, d[0], w * d[1], u, &tq);
-  hb->evals++;
-  a[0] = 0, a[1] = 1, a[2] = tq.d_theta / hb->p.inertia, a[3] = tq.d_omega / hb->p.inertia;
-}
-
 /* theta and d theta / d tau of the series at tau_i = 2 pi i / K + DELTA,
    i < K, by one inverse transform each (K a power of two, 2 H < K <= nmax). */
 static void
@@ -836,51 +866,77 @@ variational_samples (aj_hb *hb, size_t k, double delta, double a2[], double a3[]
   hb->evals += k;
 }
 
+/* The grid of the variational equation's coefficients at G samples of
+   the period for the solved series (G a power of two, 2 H < G <= 2 nmax):
+   the one kept when it holds them (every G-th of its points), else G new
+   torques (those of a finer grid, at the midpoints of the one kept). */
+static int
+ensure_grid (aj_hb *hb, size_t g)
+{
+  size_t m = 2 * hb->h + 1;
+  int kept = hb->grid > 0 && hb->grid_h == hb->h
+             && memcmp (hb->grid_x, hb->x, m * sizeof *hb->x) == 0;
+  if (kept && hb->grid >= g && hb->grid % g == 0)
+    return AJ_OK;
+  if (kept && hb->grid * 2 == g)
+    {
+      /* the midpoints: the old points move to the even places */
+      size_t k = hb->grid;
+      variational_samples (hb, k, M_PI / (double) k, hb->theta, hb->omega);
+      for (size_t j = g; j-- > 0;)
+        if (j % 2)
+          hb->grid_a2[j] = hb->theta[j / 2], hb->grid_a3[j] = hb->omega[j / 2];
+        else
+          hb->grid_a2[j] = hb->grid_a2[j / 2], hb->grid_a3[j] = hb->grid_a3[j / 2];
+    }
+  else
+    {
+      if (g > hb->nmax)
+        AJ_FAIL (GSL_EINVAL);
+      variational_samples (hb, g, 0, hb->grid_a2, hb->grid_a3);
+      memcpy (hb->grid_x, hb->x, m * sizeof *hb->x);
+      hb->grid_h = hb->h;
+    }
+  hb->grid = g;
+  return AJ_OK;
+}
+
 /* The monodromy matrix over one period from tau = 0 with K steps of the
-   fourth-order Magnus method (two Gauss points and their commutator);
-   *LOGSCALE the log of the factor kept out of M (M stays of order 1).
-   The orbit at the Gauss points by transforms when K allows (two shifted
-   grids of K points), else term by term. */
-static void
+   fourth-order Magnus method on equally spaced points (Simpson's rule
+   and the commutator of the step's ends), on the grid of 2 K points or
+   a finer one kept; *LOGSCALE the log of the factor kept out of M (M
+   stays of order 1).  The points are nested: K steps use every other
+   point of 2 K's, so refining costs only the new midpoints. */
+static int
 monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
 {
-  double period = 1 / hb->p.freq, h = period / (double) k, w = AJ_TWO_PI * hb->p.freq;
-  double g = sqrt (3.0) / 6, cm = sqrt (3.0) / 12 * h * h;
-  int sampled = k > 2 * hb->h && k <= hb->nmax && k == samples_for (k, 1);
-  if (sampled)
-    {
-      variational_samples (hb, k, AJ_TWO_PI * (0.5 - g) / (double) k, hb->theta, hb->omega);
-      variational_samples (hb, k, AJ_TWO_PI * (0.5 + g) / (double) k, hb->accel, hb->torque);
-    }
+  int status = ensure_grid (hb, 2 * k);
+  if (status)
+    return status;
+  size_t stride = hb->grid / (2 * k), g = hb->grid;
+  const double *a2 = hb->grid_a2, *a3 = hb->grid_a3;
+  double h = 1 / (hb->p.freq * (double) k), cm = h * h / 12;
   m[0] = 1, m[1] = 0, m[2] = 0, m[3] = 1;
   *logscale = 0;
   for (size_t i = 0; i < k; i++)
     {
-      double t = h * (double) i, a1[4], a2[4], om[4], e[4], c[4];
-      if (sampled)
-        {
-          a1[0] = 0, a1[1] = 1, a1[2] = hb->theta[i], a1[3] = hb->omega[i];
-          a2[0] = 0, a2[1] = 1, a2[2] = hb->accel[i], a2[3] = hb->torque[i];
-        }
-      else
-        {
-          variational_matrix (hb, w * (t + (0.5 - g) * h), a1);
-          variational_matrix (hb, w * (t + (0.5 + g) * h), a2);
-        }
-      /* [A2, A1] = A2 A1 - A1 A2 */
-      for (int r = 0; r < 2; r++)
-        for (int s = 0; s < 2; s++)
-          c[2 * r + s] = a2[2 * r] * a1[s] + a2[2 * r + 1] * a1[2 + s]
-                         - a1[2 * r] * a2[s] - a1[2 * r + 1] * a2[2 + s];
+      size_t j0 = 2 * i * stride, jm = j0 + stride, j1 = (jm + stride) % g;
+      /* A = [[0, 1], [a2, a3]]: the commutator [A1, A0] and Simpson's mean */
+      double c2 = a3[j1] * a2[j0] - a3[j0] * a2[j1];
+      double c0 = a2[j0] - a2[j1], c1 = a3[j0] - a3[j1];
+      double s2 = (a2[j0] + 4 * a2[jm] + a2[j1]) / 6, s3 = (a3[j0] + 4 * a3[jm] + a3[j1]) / 6;
       /* Magnus' series converges for h |lambda| below pi: a step longer
          than the free motion's time (a slow drive of a stiff joint) is
-         taken as the exponential midpoint rule, exact for a frozen A and
+         taken as the exponential of the mean, exact for a frozen A and
          as contracting as it (second order; what it leaves is far below
          the multipliers' tolerance there, their modulus being tiny). */
-      double rate = fmax (sqrt (fabs (a1[2])) + fabs (a1[3]), sqrt (fabs (a2[2])) + fabs (a2[3]));
-      double cw = h * rate <= 1 ? cm : 0;
-      for (int q = 0; q < 4; q++)
-        om[q] = 0.5 * h * (a1[q] + a2[q]) + cw * c[q];
+      double rate = 0;
+      size_t at[3] = { j0, jm, j1 };
+      for (int q = 0; q < 3; q++)
+        rate = fmax (rate, sqrt (fabs (a2[at[q]])) + fabs (a3[at[q]]));
+      double cw = h * rate <= 1 ? cm : 0, om[4], e[4];
+      om[0] = cw * c0, om[1] = h + cw * c1;
+      om[2] = h * s2 + cw * c2, om[3] = h * s3 - cw * c0;
       expm2 (om, e);
       double n0 = e[0] * m[0] + e[1] * m[2], n1 = e[0] * m[1] + e[1] * m[3];
       double n2 = e[2] * m[0] + e[3] * m[2], n3 = e[2] * m[1] + e[3] * m[3];
@@ -892,6 +948,15 @@ monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
       m[0] = ldexp (n0, -ex), m[1] = ldexp (n1, -ex), m[2] = ldexp (n2, -ex), m[3] = ldexp (n3, -ex);
       *logscale += ex * M_LN2;
     }
+  return AJ_OK;
+}
+
+/* The steps of the first pass: the series' own resolution (its samples,
+   which the solve's last evaluation has already put on the grid). */
+static size_t
+first_steps (const aj_hb *hb)
+{
+  return hb->n < 32 ? 16 : hb->n / 2;
 }
 
 int
@@ -900,14 +965,15 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
   if (!hb->solved)
     AJ_FAIL (GSL_EINVAL);
   unsigned long before = hb->evals;
-  /* Steps from the series' own resolution, doubled until the trace and
-     determinant (which fix the multipliers) settle. */
-  size_t k = hb->n < 32 ? 16 : hb->n / 2;
+  /* Steps doubled until the trace and determinant (which fix the
+     multipliers) settle. */
+  size_t k = first_steps (hb);
   double m0[4], m1[4], m2[4], l0, l1, l2;
-  monodromy (hb, k, m1, &l1);
-  for (;;)
+  int status = monodromy (hb, k, m1, &l1);
+  for (; status == AJ_OK;)
     {
-      monodromy (hb, 2 * k, m2, &l2);
+      if ((status = monodromy (hb, 2 * k, m2, &l2)))
+        break;
       double s1 = exp (l1), s2 = exp (l2);
       double tr1 = s1 * (m1[0] + m1[3]), tr2 = s2 * (m2[0] + m2[3]);
       double det1 = s1 * s1 * (m1[0] * m1[3] - m1[1] * m1[2]);
@@ -924,6 +990,8 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
           || k >= FLOQUET_MAX_STEPS || 2 * k > hb->nmax)
         break;
     }
+  if (status)
+    return status;
   /* With the last two (K and 2K steps) Richardson-extrapolated. */
   double s = exp (l1), s0 = exp (l0);
   for (int q = 0; q < 4; q++)
@@ -989,7 +1057,8 @@ aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *o
       /* one pass at the series' own resolution */
       unsigned long before = hb->evals;
       double ls;
-      monodromy (hb, hb->n < 32 ? 16 : hb->n / 2, mono, &ls);
+      if ((status = monodromy (hb, first_steps (hb), mono, &ls)))
+        return status;
       for (int q = 0; q < 4; q++)
         mono[q] *= exp (ls);
       if (evals)

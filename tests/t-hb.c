@@ -123,7 +123,7 @@ int
 main (void)
 {
   gsl_set_error_handler_off ();
-  plan (47);
+  plan (48);
   hb = aj_hb_alloc (AJ_HB_MAX_HARMONICS);
   ok (hb != NULL, "workspace for %d harmonics", AJ_HB_MAX_HARMONICS);
   aj_params p;
@@ -164,6 +164,24 @@ main (void)
       double gap = multiplier_gap (st.floquet, sh.floquet);
       ok (gap < 1e-6, "f = %g: Floquet multipliers (|mu| %.6g) within %.1g of shooting's monodromy",
           freqs[i], st.floquet_max, gap);
+      if (i != 1)
+        continue;
+      /* The multipliers of a solved orbit reuse the torque's derivatives
+         its last evaluations left at the samples (the aliasing check's
+         2 N): at f = 1 the two passes that settle them need no new torque,
+         and their trace is shooting's (within the 1e-6 above). */
+      aj_hb_options ho;
+      aj_hb_options_default (&ho);
+      ho.accuracy = acc;
+      double mono[4];
+      unsigned long fev = 1;
+      int fs = aj_hb_solve (hb, &p, &ho, &info);
+      if (fs == AJ_OK)
+        fs = aj_hb_floquet (hb, mono, &fev);
+      double tr = GSL_REAL (sh.floquet[0]) + GSL_REAL (sh.floquet[1]);
+      ok (fs == AJ_OK && fev == 0 && fabs (mono[0] + mono[3] - tr) < 1e-6,
+          "f = 1: the multipliers of a solved orbit take %lu new torque evaluations (0), trace %.6g as shooting's %.6g",
+          fev, mono[0] + mono[3], tr);
     }
 
   /* A drive that clips unevenly (mu_m 3.1): kinks, harmonics that decay
