@@ -20,6 +20,16 @@
 # memory of a 1000 x 1000 map.
 set -eu
 bin=${AJ_BIN:+$AJ_BIN/}
+# A user runs the installed tools.  In a build tree bin/aj-* are libtool's
+# wrapper scripts, which start a shell and set the library path at every
+# call (about 50 ms, a quarter of the branch diagram's target): the
+# binaries they wrap are timed instead, on the tree's library, as an
+# installed tool runs on the installed one.
+if [ -n "$bin" ] && [ -x "${bin}.libs/aj-map" ] && [ -d "${bin}../lib/.libs" ]; then
+  LD_LIBRARY_PATH=$(cd "${bin}../lib/.libs" && pwd)${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+  export LD_LIBRARY_PATH
+  bin=${bin}.libs/
+fi
 N=${N:-100}
 ACC=${ACC:-1e-3}
 METHODS=${METHODS:-integrate shooting auto hb}   # a subset: METHODS=hb bench/run.sh

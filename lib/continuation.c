@@ -340,23 +340,20 @@ norm_inf (const double a[], size_t w)
   return s;
 }
 
-/* Newton from the prediction ZP in the plane through it normal to NORMAL:
-   S->z on the branch (S->h, S->n set). */
-/* Chord steps from ZP with the last tangent's factorisation (the
-   Jacobian of a point a step away): residuals only, no Jacobian and no
+/* Chord steps from S->z towards the branch in the plane through ZP
+   normal to NORMAL, with a factorisation LU (PERM) of the augmented
+   matrix at a nearby point: residuals only, no Jacobian and no
    factorisation, each far cheaper than a factorisation (at 128 harmonics
    a hundredth of one).  0 when they converge to the tolerance TOL,
-   contracting by CHORD_RATE a step at least. */
+   each step at most CHORD_RATE of the one before (the first of LAST). */
 static int
-chord (aj_cont *c, state *s, const double zp[], const double normal[], double tol)
+chord (aj_cont *c, state *s, const double zp[], const double normal[], double tol,
+       double *lu, size_t *perm_data, double last)
 {
   size_t m = 2 * s->h + 1, w = m + 1;
-  if (c->keep_w != w)
-    return 1;
-  gsl_matrix_view k = gsl_matrix_view_array (c->keep, w, w);
-  gsl_permutation perm = { w, c->keep_perm };
+  gsl_matrix_view k = gsl_matrix_view_array (lu, w, w);
+  gsl_permutation perm = { w, perm_data };
   gsl_vector_view b = gsl_vector_view_array (c->rhs, w), x = gsl_vector_view_array (c->dz, w);
-  double last = INFINITY;
   for (int it = 0; it < MAX_CHORD; it++)
     {
       if (residual (c, s->h, s->n, s->z, s->z[m], c->rhs, NULL))
@@ -379,16 +376,23 @@ chord (aj_cont *c, state *s, const double zp[], const double normal[], double to
   return 1;
 }
 
+/* Newton from the prediction ZP in the plane through it normal to NORMAL:
+   S->z on the branch (S->h, S->n set).  First chord steps with the last
+   tangent's factorisation (the Jacobian of a point a step away); where
+   they do not contract (near a saddle, the Jacobian changes fast between
+   points), Newton, each of whose factorisations then serves chord steps
+   before the next is made (simplified Newton: one factorisation fewer a
+   correction, the costliest part at many harmonics). */
 static int
 correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int maxit)
 {
   size_t m = 2 * s->h + 1, w = m + 1;
-  double tol = 1e-2 * c->acc, last = INFINITY;
+  double tol = 1e-2 * c->acc, last = INFINITY, z1[ZMAX];
   int strict = maxit <= MAX_CORRECT;
   if (s->z != zp)
     memcpy (s->z, zp, w * sizeof *zp);
   c->lu_fresh = 0;
-  if (chord (c, s, zp, normal, tol) == 0)
+  if (c->keep_w == w && chord (c, s, zp, normal, tol, c->keep, c->keep_perm, INFINITY) == 0)
     return AJ_OK;
   memcpy (s->z, zp, w * sizeof *zp);
   for (int it = 0; it < maxit; it++)
@@ -415,6 +419,10 @@ correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int m
           memcpy (c->lu_normal, normal, w * sizeof *normal);
           return AJ_OK;
         }
+      memcpy (z1, s->z, w * sizeof *z1);
+      if (chord (c, s, zp, normal, tol, c->a, c->perm->data, step) == 0)
+        return AJ_OK;
+      memcpy (s->z, z1, w * sizeof *z1);
       last = step;
     }
   AJ_FAIL (AJ_ENOBALANCE);
