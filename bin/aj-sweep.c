@@ -12,7 +12,7 @@
 #define DEG AJ_CLI_DEG
 
 enum { OPT_FMIN = AJ_CLI_TOOL, OPT_FMAX, OPT_POINTS, OPT_SWEEP, OPT_CONTINUE, OPT_OVER,
-       OPT_BRANCH_SWITCH, OPT_MAX_STEP };
+       OPT_BRANCH_SWITCH, OPT_MAX_STEP, OPT_THREADS };
 
 /* --sweep: every frequency from the linear orbit, or each from the orbit
    found at the one before, fmin to fmax or back. */
@@ -62,7 +62,10 @@ describe (FILE *out)
           "      --over NAME:MIN:MAX  over a parameter of aj-map's axes instead, at\n"
           "                       --fmin (its first column is then NAME)\n"
           "      --branch-switch yes|no  follow the crossing branch at each BP (yes)\n"
-          "      --max-step DS    largest step along a branch (0.05)\n\n",
+          "      --max-step DS    largest step along a branch (0.05)\n"
+          "      --threads N      two branches at a time from 2 threads, or 0 for as\n"
+          "                       many as OpenMP offers (OMP_NUM_THREADS, else the\n"
+          "                       cores); the rows are the same (0)\n\n",
           cli.prog);
 }
 
@@ -100,6 +103,7 @@ static long points = 41;
 static int continuing, branch_switch = 1;
 static char over_name[64] = "freq";
 static double over_min = NAN, over_max = NAN, max_step = 0.05;
+static int threads = 0, threads_given = 0;
 
 /* --over NAME:MIN:MAX, NAME a model parameter aj-map's axes take. */
 static void
@@ -146,6 +150,10 @@ option (int c, const char *arg)
       branch_switch = aj_cli_choice (&cli, "--branch-switch", arg, yes_no) == 0;
       return 1;
     case OPT_MAX_STEP: max_step = aj_cli_positive (&cli, "--max-step", arg); return 1;
+    case OPT_THREADS:
+      threads = (int) aj_cli_count (&cli, "--threads", arg, 0, AJ_MAP_THREADS_MAX);
+      threads_given = 1;
+      return 1;
     case OPT_SWEEP: sweep = aj_cli_choice (&cli, "--sweep", arg, sweep_names); return 1;
     default: return 0;
     }
@@ -247,6 +255,7 @@ continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, dou
   co.ds_max = max_step;
   co.ds = fmin (co.ds, max_step);
   co.ds_min = fmin (co.ds_min, co.ds);
+  co.threads = threads;
   aj_cont *c = aj_cont_alloc (AJ_HB_MAX_HARMONICS);
   if (c == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
@@ -304,8 +313,8 @@ check_options (void)
 {
   if (points > 1 && freq_min > freq_max)
     aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", freq_min, freq_max);
-  if (!continuing && (!isnan (over_min) || !branch_switch || max_step != 0.05))
-    aj_cli_usage_error (&cli, "--over, --branch-switch and --max-step need --continue");
+  if (!continuing && (!isnan (over_min) || !branch_switch || max_step != 0.05 || threads_given))
+    aj_cli_usage_error (&cli, "--over, --branch-switch, --max-step and --threads need --continue");
   if (continuing && sweep != SWEEP_NONE)
     aj_cli_usage_error (&cli, "--continue and --sweep exclude each other");
   if (continuing && cli.resume)
@@ -399,6 +408,7 @@ main (int argc, char **argv)
     { "over", required_argument, NULL, OPT_OVER },
     { "branch-switch", required_argument, NULL, OPT_BRANCH_SWITCH },
     { "max-step", required_argument, NULL, OPT_MAX_STEP },
+    { "threads", required_argument, NULL, OPT_THREADS },
     { "sweep", required_argument, NULL, OPT_SWEEP },
     { NULL, 0, NULL, 0 }
   };

@@ -808,6 +808,9 @@ typedef struct
   int branch_switch;        /* follow the second branch at every BP (1) */
   double spin_limit;        /* a branch ends where its orbit leaves
                                |theta - theta_rest| <= spin_limit, rad (pi) */
+  int threads;              /* two branches at a time when 2 or more, or 0
+                               and OpenMP offers them (0); the rows are the
+                               same either way */
 } aj_cont_options;
 
 void aj_cont_options_default (aj_cont_options *o);

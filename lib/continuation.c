@@ -17,11 +17,15 @@
 #include <config.h>
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include "internal.h"
 #include "sim.h"
 
@@ -93,7 +97,10 @@ struct aj_cont
   size_t nbr, brcap;
   state *bps;                   /* branch points found, and whether followed */
   int *bp_done;
+  size_t *bp_row;               /* the event row each was found at (SIZE_MAX: given) */
   size_t nbp, bpcap;
+  size_t nbp_given;             /* a worker's: the branch points it was given */
+  aj_cont *worker;              /* a second branch's, in parallel (or NULL) */
   seed *seeds;
   size_t nseeds, seedcap;
   unsigned long evals;
@@ -109,7 +116,8 @@ aj_cont_options_default (aj_cont_options *o)
 {
   *o = (aj_cont_options) { .param = "freq", .min = 1, .max = 40, .accuracy = 1e-8,
                            .ds = 0.01, .ds_min = 1e-7, .ds_max = 0.05, .max_points = 5000,
-                           .max_branches = 64, .branch_switch = 1, .spin_limit = M_PI };
+                           .max_branches = 64, .branch_switch = 1, .spin_limit = M_PI,
+                           .threads = 0 };
 }
 
 aj_cont *
@@ -174,6 +182,8 @@ aj_cont_free (aj_cont *c)
   free (c->br);
   free (c->bps);
   free (c->bp_done);
+  free (c->bp_row);
+  aj_cont_free (c->worker);
   free (c->seeds);
   free (c);
 }
@@ -526,22 +536,30 @@ samples (const aj_cont *c, size_t h)
 
 /* ----------------------------------------------------------- the output */
 
+/* Room for N points (pts, and zs and hs, which follow its capacity). */
+static int
+reserve_points (aj_cont *c, size_t n)
+{
+  if (reserve (&c->pts, &c->cap, n, sizeof *c->pts))
+    AJ_FAIL (GSL_ENOMEM);
+  double **zs = realloc (c->zs, c->cap * sizeof *zs);
+  if (zs == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->zs = zs;
+  size_t *hs = realloc (c->hs, c->cap * sizeof *hs);
+  if (hs == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->hs = hs;
+  return AJ_OK;
+}
+
 static int
 store (aj_cont *c, const state *s, unsigned branch, aj_event ev)
 {
   size_t w = 2 * s->h + 2;
-  if (reserve (&c->pts, &c->cap, c->npts + 1, sizeof *c->pts))
-    AJ_FAIL (GSL_ENOMEM);
-  size_t cap = c->cap;
-  /* zs and hs follow pts' capacity */
-  double **zs = realloc (c->zs, cap * sizeof *zs);
-  if (zs == NULL)
-    AJ_FAIL (GSL_ENOMEM);
-  c->zs = zs;
-  size_t *hs = realloc (c->hs, cap * sizeof *hs);
-  if (hs == NULL)
-    AJ_FAIL (GSL_ENOMEM);
-  c->hs = hs;
+  int status = reserve_points (c, c->npts + 1);
+  if (status)
+    return status;
   if ((c->zs[c->npts] = malloc (w * sizeof (double))) == NULL)
     AJ_FAIL (GSL_ENOMEM);
   memcpy (c->zs[c->npts], s->z, w * sizeof (double));
@@ -714,7 +732,7 @@ known_bp (const aj_cont *c, const state *s)
 }
 
 static int
-add_bp (aj_cont *c, const state *s, int done)
+add_bp (aj_cont *c, const state *s, int done, size_t row)
 {
   if (reserve (&c->bps, &c->bpcap, c->nbp + 1, sizeof *c->bps))
     AJ_FAIL (GSL_ENOMEM);
@@ -722,9 +740,103 @@ add_bp (aj_cont *c, const state *s, int done)
   if (d == NULL)
     AJ_FAIL (GSL_ENOMEM);
   c->bp_done = d;
+  size_t *r = realloc (c->bp_row, c->bpcap * sizeof *r);
+  if (r == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->bp_row = r;
   c->bps[c->nbp] = *s;
+  c->bp_row[c->nbp] = row;
   c->bp_done[c->nbp++] = done;
   return AJ_OK;
+}
+
+/* ------------------------------------------------------------ parallel */
+
+/* Whether a second branch can be followed at the same time (threads
+   allowing, NEED more branches within the cap), on the worker, prepared
+   here: the run's settings and the branch points known so far.  Its
+   allocation (FFTW's planner) stays on this thread. */
+static int
+parallel (aj_cont *c, unsigned need)
+{
+#ifdef _OPENMP
+  int threads = c->o.threads > 0 ? c->o.threads : omp_get_max_threads ();
+#else
+  int threads = 1;
+#endif
+  if (threads < 2 || c->nbr + need > c->o.max_branches)
+    return 0;
+  if (c->worker == NULL && (c->worker = aj_cont_alloc (c->hmax)) == NULL)
+    return 0;                   /* then one after the other */
+  aj_cont *w = c->worker;
+  clear_points (w);
+  w->p = c->p, w->o = c->o, w->so = c->so;
+  w->o.threads = 1;
+  w->acc = c->acc, w->ratio = c->ratio, w->log_scale = c->log_scale;
+  w->lo_theta = c->lo_theta, w->hi_theta = c->hi_theta;
+  w->evals = 0, w->keep_w = 0, w->coarse = 0;
+  for (size_t i = 0; i < c->nbp; i++)
+    if (add_bp (w, &c->bps[i], c->bp_done[i], SIZE_MAX))
+      return 0;
+  w->nbp_given = c->nbp;
+  return 1;
+}
+
+/* The worker's branches appended to C's as if C had followed them after
+   its own: numbered after *BRANCH, their branch points after C's, and
+   ended at the first branch point C found meanwhile (other than FROM_BP,
+   where they start), as C's following would have ended them there. */
+static int
+merge (aj_cont *c, aj_cont *w, long from_bp, unsigned *branch)
+{
+  size_t rows = w->npts, nbp = w->nbp;
+  long joined = -1;
+  for (size_t j = w->nbp_given; j < w->nbp && joined < 0; j++)
+    {
+      long k = known_bp (c, &w->bps[j]);
+      if (k >= 0 && k != from_bp)
+        joined = k, rows = w->bp_row[j] + 1, nbp = j;
+    }
+  for (size_t i = 0; i < w->nbp_given; i++)
+    c->bp_done[i] |= w->bp_done[i];
+  if (joined >= 0)
+    c->bp_done[joined] = 1;
+  if (c->ratio == 0)
+    c->ratio = w->ratio;
+  c->evals += w->evals;
+  size_t base = c->npts;
+  int status = rows > 0 ? reserve_points (c, base + rows) : AJ_OK;
+  if (status)
+    return status;
+  for (size_t i = 0; i < rows; i++)
+    {
+      c->pts[base + i] = w->pts[i];
+      c->pts[base + i].branch += *branch;
+      c->zs[base + i] = w->zs[i], w->zs[i] = NULL;   /* moved */
+      c->hs[base + i] = w->hs[i];
+    }
+  c->npts = base + rows;
+  for (size_t b = 0; b < w->nbr && w->br[b].first < rows; b++)
+    {
+      if (reserve (&c->br, &c->brcap, c->nbr + 1, sizeof *c->br))
+        AJ_FAIL (GSL_ENOMEM);
+      aj_cont_branch br = w->br[b];
+      if (br.first + br.count > rows)
+        {
+          br.count = rows - br.first;
+          br.end = AJ_BRANCH_JOINS;
+          br.events = 0;
+          for (size_t i = br.first; i < rows; i++)
+            br.events += w->pts[i].event != AJ_EVENT_NONE;
+          br.value_end = w->pts[rows - 1].value;
+        }
+      br.first += base;
+      c->br[c->nbr++] = br;
+      ++*branch;
+    }
+  for (size_t j = w->nbp_given; j < nbp && status == AJ_OK; j++)
+    status = add_bp (c, &w->bps[j], w->bp_done[j], w->bp_row[j] + base);
+  return status;
 }
 
 /* A step from A of DS into B: corrected, its tangent. */
@@ -913,7 +1025,7 @@ store_events (aj_cont *c, const struct event ev[], size_t nev, double end_at, un
           c->bp_done[k] = 1;
           return AJ_OK;
         }
-      if (k < 0 && (status = add_bp (c, &ev[i].s, 0)))
+      if (k < 0 && (status = add_bp (c, &ev[i].s, 0, c->npts - 1)))
         return status;
     }
   return AJ_OK;
@@ -1045,6 +1157,7 @@ on_branch (aj_cont *c, const state *s)
       resize (t, t->h > s->h ? t->h : s->h);
       t->n = samples (c, t->h);
       t->z[2 * t->h + 1] = u;
+      c->keep_w = 0;
       if (natural (c, t) == AJ_OK)
         found = same_point (t->z, t->h, s->z, s->h, fmax (100 * c->acc, 1e-6));
     }
@@ -1072,6 +1185,7 @@ start_direction (state *s, int dir)
 static int
 solve_end (aj_cont *c, double u, state *s)
 {
+  c->keep_w = 0;                /* nothing of another branch's: the same on any thread */
   int status = set_u (c, u);
   if (status)
     return status;
@@ -1093,6 +1207,30 @@ solve_end (aj_cont *c, double u, state *s)
   s->z[2 * h + 1] = u;
   status = natural (c, s);
   return status ? status : measure (c, s);
+}
+
+/* The branch leaving branch point K (BP) along SGN DIR, if there is one:
+   corrected a little way out, followed as branch ++*BRANCH. */
+static int
+side (aj_cont *c, size_t k, const state *bp, const double dir[], int sgn, unsigned *branch)
+{
+  size_t w = 2 * bp->h + 2;
+  double eps = fmax (c->o.ds, 10 * c->o.ds_min), zp[ZMAX], nrm[ZMAX];
+  for (size_t i = 0; i < w; i++)
+    zp[i] = bp->z[i] + sgn * eps * dir[i], nrm[i] = sgn * dir[i];
+  state *s = malloc (sizeof *s);
+  if (s == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  s->h = bp->h, s->n = bp->n;
+  c->keep_w = 0;
+  int status = AJ_OK;
+  if (!(correct (c, s, zp, nrm) || tangent (c, s, nrm) || measure (c, s) || leaves (c, s))
+      && c->nbr < c->o.max_branches)
+    /* (the BP itself, where [R_x R_u; t'] is singular, is the first
+       branch's row) */
+    status = follow (c, s, ++*branch, AJ_BRANCH_FROM_BP, (long) k);
+  free (s);
+  return status;
 }
 
 /* Both branches leaving the branch point BP along the null vector of
@@ -1123,26 +1261,26 @@ switch_from (aj_cont *c, size_t k, const state *bp, unsigned *branch)
     AJ_FAIL (AJ_ENOBALANCE);
   for (size_t i = 0; i < w; i++)
     dir[i] /= len;
-  state *s = malloc (sizeof *s);
-  if (s == NULL)
-    AJ_FAIL (GSL_ENOMEM);
-  double eps = fmax (c->o.ds, 10 * c->o.ds_min);
-  for (int sgn = 1; sgn >= -1 && status == AJ_OK; sgn -= 2)
+  aj_cont *wk = parallel (c, 2) ? c->worker : NULL;
+  if (wk == NULL)
     {
-      double zp[ZMAX], nrm[ZMAX];
-      for (size_t i = 0; i < w; i++)
-        zp[i] = bp->z[i] + sgn * eps * dir[i], nrm[i] = sgn * dir[i];
-      s->h = bp->h, s->n = bp->n;
-      if (correct (c, s, zp, nrm) || tangent (c, s, nrm) || measure (c, s) || leaves (c, s))
-        continue;               /* no second branch on this side */
-      if (c->nbr >= c->o.max_branches)
-        break;
-      /* (the BP itself, where [R_x R_u; t'] is singular, is the first
-         branch's row) */
-      status = follow (c, s, ++*branch, AJ_BRANCH_FROM_BP, (long) k);
+      for (int sgn = 1; sgn >= -1 && status == AJ_OK; sgn -= 2)
+        status = side (c, k, bp, dir, sgn, branch);
+      return status;
     }
-  free (s);
-  return status;
+  /* The second side on the worker, at once: merged as if it had followed
+     the first */
+  int s1 = AJ_OK, s2 = AJ_OK;
+  unsigned b2 = 0;
+#pragma omp parallel sections num_threads (2)
+  {
+#pragma omp section
+    s1 = side (c, k, bp, dir, 1, branch);
+#pragma omp section
+    s2 = side (wk, k, bp, dir, -1, &b2);
+  }
+  status = s1 ? s1 : s2;
+  return status ? status : merge (c, wk, (long) k, branch);
 }
 
 /* Both branches leaving branch point K along the null vector of
@@ -1202,6 +1340,51 @@ follow_start (aj_cont *c, state *s, int dir, aj_branch_start from, unsigned *bra
   return status;
 }
 
+/* The branches from both ends of the range: the high end's only if it
+   is not on the low end's.  With a second thread the high end's is
+   followed at the same time, on the worker, and dropped afterwards if it
+   starts on the low end's branch. */
+static int
+follow_ends (aj_cont *c, state *s, unsigned *branch)
+{
+  int status = AJ_OK, low = solve_end (c, 0, s) == AJ_OK && !leaves (c, s);
+  aj_cont *wk = parallel (c, 2) ? c->worker : NULL;
+  if (wk == NULL)
+    {
+      if (low)
+        status = follow_start (c, s, 1, AJ_BRANCH_FROM_MIN, branch);
+      if (status || solve_end (c, 1, s) != AJ_OK || leaves (c, s) || on_branch (c, s))
+        return status;
+      return follow_start (c, s, -1, AJ_BRANCH_FROM_MAX, branch);
+    }
+  state *hi = malloc (sizeof *hi);
+  if (hi == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  int s1 = AJ_OK, s2 = AJ_OK, high = 0;
+  unsigned b2 = 0;
+  unsigned long end_evals = 0;
+#pragma omp parallel sections num_threads (2)
+  {
+#pragma omp section
+    if (low)
+      s1 = follow_start (c, s, 1, AJ_BRANCH_FROM_MIN, branch);
+#pragma omp section
+    {
+      high = solve_end (wk, 1, hi) == AJ_OK && !leaves (wk, hi);
+      end_evals = wk->evals;
+      if (high)
+        s2 = follow_start (wk, hi, -1, AJ_BRANCH_FROM_MAX, &b2);
+    }
+  }
+  status = s1 ? s1 : s2;
+  if (status == AJ_OK && high && !on_branch (c, hi))
+    status = merge (c, wk, -1, branch);
+  else
+    c->evals += end_evals;      /* the high end was solved, as one after the other */
+  free (hi);
+  return status;
+}
+
 int
 aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
              const aj_steady_options *so)
@@ -1232,13 +1415,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
   if (s == NULL)
     AJ_FAIL (GSL_ENOMEM);
   /* Both ends, then every seed no branch passes through. */
-  for (int end = 0; end < 2 && status == AJ_OK; end++)
-    {
-      if (solve_end (c, end, s) != AJ_OK || leaves (c, s) || (end == 1 && on_branch (c, s)))
-        continue;
-      status = follow_start (c, s, end ? -1 : 1, end ? AJ_BRANCH_FROM_MAX : AJ_BRANCH_FROM_MIN,
-                             &branch);
-    }
+  status = follow_ends (c, s, &branch);
   for (size_t i = 0; i < c->nseeds && status == AJ_OK; i++)
     {
       const seed *sd = &c->seeds[i];

@@ -103,6 +103,19 @@ grep '^# freq p2p_deg ' "$TMP/out" | grep -q 'floquet freq_hz branch stable even
   && rows "$TMP/out" | awk '{ d = $21 / ($1 * 10) - 1; if (d > 1e-11 || d < -1e-11) bad = 1 } END { exit bad }'
 ok $? "--tau: freq_hz before branch, f / tau"
 
+# Two branches at a time (--threads 2) follow the same branches as one
+# after the other (--threads 1), to the byte: the default diagram (the
+# ends' branches, then the BP's two sides, in parallel), a range one branch
+# spans (the high end's, on the low end's, dropped), and over a parameter.
+for args in "--fmin 1 --fmax 40" "--fmin 1 --fmax 5" "--fmin 5 --fmax 30 --amplitude 1.2" \
+            "--over amplitude:0.5:1.5 --fmin 14"; do
+  run aj-sweep --continue $args --accuracy 1e-3 --threads 1
+  cp "$TMP/out" "$TMP/one"
+  run aj-sweep --continue $args --accuracy 1e-3 --threads 2
+  [ $status = 0 ] && [ -s "$TMP/one" ] && cmp -s "$TMP/one" "$TMP/out"
+  ok $? "--threads 2 = --threads 1, byte for byte ($args: $(grep -c '^# branch = ' "$TMP/out") branches)"
+done
+
 # Usage errors: exit 2, one line on stderr, nothing on stdout.
 usage () {
   run aj-sweep "$@"
@@ -112,6 +125,8 @@ usage () {
 usage --over amplitude:0.2:0.8
 usage --branch-switch no
 usage --max-step 0.1
+usage --threads 2
+usage --continue --threads -1
 usage --continue --over foo:1:2
 usage --continue --over amplitude:0.8:0.2
 usage --continue --over amplitude:0.8

@@ -102,7 +102,7 @@ event_of (const aj_cont *c, aj_event ev, unsigned *count)
 int
 main (void)
 {
-  plan (27);
+  plan (28);
   aj_params_default (&p);
   aj_sim_options sim;
   aj_sim_options_default (&sim);
@@ -227,6 +227,37 @@ main (void)
   is_double (bp2->value, bp->value, 1e-7, "... the same branch point");
   ok (aj_cont_count (c2) > 2 * (size_t) (b1->count + b2->count), "... on more than twice the points");
   aj_cont_free (c2);
+
+  /* Two branches at a time (the ends', then each BP's two sides, the
+     second on another workspace and merged as if followed after the
+     first) give the points one after the other gives, exactly. */
+  co.ds_max = 0.05, co.branch_switch = 1, co.accuracy = 1e-6;
+  aj_cont *t1 = aj_cont_alloc (128), *t2 = aj_cont_alloc (128);
+  co.threads = 1;
+  int st1 = aj_cont_run (t1, &p, &co, &mo);
+  co.threads = 2;
+  int st2 = aj_cont_run (t2, &p, &co, &mo);
+  int same = st1 == AJ_OK && st2 == AJ_OK && aj_cont_count (t1) == aj_cont_count (t2)
+             && aj_cont_branches (t1) == aj_cont_branches (t2) && aj_cont_evals (t1) == aj_cont_evals (t2);
+  for (size_t i = 0; same && i < aj_cont_count (t1); i++)
+    {
+      const aj_cont_point *x = aj_cont_get (t1, i), *y = aj_cont_get (t2, i);
+      same = x->branch == y->branch && x->value == y->value && x->event == y->event
+             && x->stable == y->stable && x->nharm == y->nharm && x->steady.p2p == y->steady.p2p
+             && x->steady.bias == y->steady.bias && x->steady.floquet_max == y->steady.floquet_max
+             && GSL_REAL (x->steady.floquet[0]) == GSL_REAL (y->steady.floquet[0])
+             && GSL_IMAG (x->steady.floquet[1]) == GSL_IMAG (y->steady.floquet[1]);
+    }
+  for (size_t b = 0; same && b < aj_cont_branches (t1); b++)
+    {
+      const aj_cont_branch *x = aj_cont_branch_get (t1, b), *y = aj_cont_branch_get (t2, b);
+      same = x->start == y->start && x->end == y->end && x->first == y->first
+             && x->count == y->count && x->events == y->events && x->value_end == y->value_end;
+    }
+  ok (same, "two threads: the same %zu points on %zu branches, the same evaluations, as one (%s, %s)",
+      aj_cont_count (t2), aj_cont_branches (t2), aj_strerror (st1), aj_strerror (st2));
+  aj_cont_free (t1);
+  aj_cont_free (t2);
 
   /* The small-amplitude limit: one branch, no event, the linear
      prediction.  The nonlinearity changes p2p by O(a) relative (the cubic
