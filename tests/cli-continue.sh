@@ -106,9 +106,11 @@ ok $? "--tau: freq_hz before branch, f / tau"
 # Two branches at a time (--threads 2) follow the same branches as one
 # after the other (--threads 1), to the byte: the default diagram (the
 # ends' branches, then the BP's two sides, in parallel), a range one branch
-# spans (the high end's, on the low end's, dropped), and over a parameter.
+# spans (the high end's, on the low end's, dropped), a = 1.4 (no branch
+# from the low end: the high end's is the first, then a seed's), and over
+# a parameter.
 for args in "--fmin 1 --fmax 40" "--fmin 1 --fmax 5" "--fmin 5 --fmax 30 --amplitude 1.2" \
-            "--over amplitude:0.5:1.5 --fmin 14"; do
+            "--fmin 1 --fmax 40 --amplitude 1.4" "--over amplitude:0.5:1.5 --fmin 14"; do
   run aj-sweep --continue $args --accuracy 1e-3 --threads 1
   cp "$TMP/out" "$TMP/one"
   run aj-sweep --continue $args --accuracy 1e-3 --threads 2
