@@ -202,8 +202,7 @@ grid_value (double lo, double hi, long i, long n)
 static void
 at_value (aj_params *p, double v)
 {
-  if ((strcmp (over_name, "eta_eff") == 0 ? aj_params_set_eta_eff (p, v)
-                                          : aj_params_set (p, over_name, v)) != AJ_OK)
+  if (aj_params_set (p, over_name, v) != AJ_OK)
     aj_cli_die (&cli, GSL_EDOM, "setting the continued parameter");
 }
 

@@ -89,10 +89,7 @@ aj_axis_parse (const char *spec, aj_axis *axis, const char **why)
   for (int end_i = 0; end_i < 2; end_i++)
     {
       double v = end_i ? a.max : a.min;
-      int ok = strcmp (aj_axis_names[a.param], "eta_eff") == 0
-               ? aj_params_set_eta_eff (&probe, v) == AJ_OK
-               : aj_params_set (&probe, aj_axis_names[a.param], v) == AJ_OK;
-      if (!ok)
+      if (aj_params_set (&probe, aj_axis_names[a.param], v) != AJ_OK)
         return axis_fail (why, "an end is outside the parameter's range", GSL_EDOM);
     }
   *axis = a;

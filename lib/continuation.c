@@ -265,11 +265,11 @@ u_of (const aj_cont *c, double v)
   return c->log_scale ? log (v / o->min) / log (o->max / o->min) : (v - o->min) / (o->max - o->min);
 }
 
-/* P's parameter NAME at V (eta_eff: both muscles, as aj-map's axis). */
+/* P's parameter NAME at V (eta_eff: both muscles' capacities). */
 static int
 set_param (aj_params *p, const char *name, double v)
 {
-  return strcmp (name, "eta_eff") == 0 ? aj_params_set_eta_eff (p, v) : aj_params_set (p, name, v);
+  return aj_params_set (p, name, v);
 }
 
 static int

@@ -218,6 +218,8 @@ aj_params_set (aj_params *p, const char *name, double value)
       int status = aj_params_set (p, f->first, value);
       return status ? status : aj_params_set (p, f->second, value);
     }
+  if (f != NULL && f->info.kind == AJ_PARAM_EFFECTIVE)
+    return aj_params_set_eta_eff (p, value);
   if (f == NULL || (f->info.kind != AJ_PARAM_NUMBER && f->info.kind != AJ_PARAM_CHOICE))
     AJ_FAIL (GSL_EINVAL);
   if (f->info.kind == AJ_PARAM_CHOICE)

@@ -131,7 +131,11 @@ table_checks (void)
                    && aj_params_set (&q, info->name, last + 1) == GSL_EDOM
                    && aj_params_set (&q, info->name, 0.5) == GSL_EDOM;
         }
-      else if (info->kind == AJ_PARAM_EFFECTIVE || info->kind == AJ_PARAM_STOPS)
+      else if (info->kind == AJ_PARAM_EFFECTIVE)   /* the eta_eff rule */
+        reach &= aj_params_set (&q, info->name, 1000) == AJ_OK
+                 && q.eta_fl == 2000 / (1 + q.mu_m) && q.eta_ext == q.eta_fl
+                 && aj_params_set (&q, info->name, -1) == GSL_EDOM;
+      else if (info->kind == AJ_PARAM_STOPS)
         reach &= aj_params_set (&q, info->name, 1) == GSL_EINVAL;
     }
   ok (n > 0 && unique, "%zu table entries, each its own name", n);
