@@ -20,6 +20,7 @@
 #include <gsl/gsl_errno.h>
 #include "asymjoint.h"
 #include "tap.h"
+#include "multipliers.h"
 
 #define DEG (180 / M_PI)
 
@@ -48,14 +49,6 @@ nearest (const aj_steady *st, double target)
         best = re;
     }
   return best;
-}
-
-static double
-multiplier_gap (const gsl_complex a[2], const gsl_complex b[2])
-{
-  double d1 = fmax (gsl_complex_abs (gsl_complex_sub (a[0], b[0])), gsl_complex_abs (gsl_complex_sub (a[1], b[1])));
-  double d2 = fmax (gsl_complex_abs (gsl_complex_sub (a[0], b[1])), gsl_complex_abs (gsl_complex_sub (a[1], b[0])));
-  return fmin (d1, d2);
 }
 
 /* The point before event E on its branch (the side the branch came from). */

@@ -18,6 +18,7 @@
 #include <gsl/gsl_linalg.h>
 #include "asymjoint.h"
 #include "tap.h"
+#include "multipliers.h"
 
 #define DEG (180 / M_PI)
 
@@ -65,15 +66,6 @@ auto_at (const aj_params *p, int balance, aj_steady *out, unsigned long *evals)
   *evals = r.cost.rhs_evals;
   aj_point_free (pt);
   return status;
-}
-
-/* The distance between two pairs of multipliers, matched either way. */
-static double
-multiplier_gap (const gsl_complex a[2], const gsl_complex b[2])
-{
-  double d1 = fmax (gsl_complex_abs (gsl_complex_sub (a[0], b[0])), gsl_complex_abs (gsl_complex_sub (a[1], b[1])));
-  double d2 = fmax (gsl_complex_abs (gsl_complex_sub (a[0], b[1])), gsl_complex_abs (gsl_complex_sub (a[1], b[0])));
-  return fmin (d1, d2);
 }
 
 static int
