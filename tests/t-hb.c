@@ -47,9 +47,11 @@ shoot (const aj_params *p, double rtol, aj_steady *out)
 
 /* The automatic method's steady state from the linear orbit, as the
    tools take it, at --accuracy 1e-3 deg (rtol half of it in radians), with
-   or without harmonic balance first (BALANCE); *EVALS its cost. */
+   or without harmonic balance first (BALANCE), its Newton started from
+   the harmonics FROM when not NULL; *EVALS its cost. */
 static int
-auto_at (const aj_params *p, int balance, aj_steady *out, unsigned long *evals)
+auto_from (const aj_params *p, int balance, const aj_harmonic *from, aj_steady *out,
+           unsigned long *evals)
 {
   aj_sim_options so;
   aj_sim_options_default (&so);
@@ -57,6 +59,7 @@ auto_at (const aj_params *p, int balance, aj_steady *out, unsigned long *evals)
   aj_steady_options o;
   aj_steady_options_default (&o, p);
   o.balance = balance;
+  o.hb_start = from;
   aj_point *pt = aj_point_alloc (p, &so, &o);
   aj_point_result r;
   int status = pt == NULL ? GSL_ENOMEM : aj_point_set_params (pt, p);
@@ -66,6 +69,12 @@ auto_at (const aj_params *p, int balance, aj_steady *out, unsigned long *evals)
   *evals = r.cost.rhs_evals;
   aj_point_free (pt);
   return status;
+}
+
+static int
+auto_at (const aj_params *p, int balance, aj_steady *out, unsigned long *evals)
+{
+  return auto_from (p, balance, NULL, out, evals);
 }
 
 static int
@@ -115,7 +124,7 @@ int
 main (void)
 {
   gsl_set_error_handler_off ();
-  plan (48);
+  plan (49);
   hb = aj_hb_alloc (AJ_HB_MAX_HARMONICS);
   ok (hb != NULL, "workspace for %d harmonics", AJ_HB_MAX_HARMONICS);
   aj_params p;
@@ -452,6 +461,53 @@ main (void)
               }
           }
       }
+  }
+
+  /* The trial finding an unstable orbit: Newton started on the middle,
+     unstable orbit of the fold (f = 15.5, between the branch point and
+     the fold, where two stable orbits coexist; from the continuation)
+     stays on it; auto falls back to the search from the linear orbit, to
+     the bit the search without the trial, and reports its stable
+     attractor. */
+  {
+    aj_params q;
+    aj_params_default (&q);
+    aj_cont_options co;
+    aj_cont_options_default (&co);
+    co.min = 15.4, co.max = 16.5, co.accuracy = 1e-3 / DEG / 2, co.branch_switch = 0;
+    aj_steady_options mo;
+    aj_steady_options_default (&mo, &q);
+    aj_cont *c = aj_cont_alloc (16);
+    int sc = c == NULL ? GSL_ENOMEM : aj_cont_run (c, &q, &co, &mo);
+    const aj_cont_point *mid = NULL;
+    for (size_t i = 0; sc == AJ_OK && i < aj_cont_count (c) && mid == NULL; i++)
+      {
+        const aj_cont_point *cp = aj_cont_get (c, i);
+        if (!cp->stable && cp->event == AJ_EVENT_NONE && fabs (cp->value - 15.5) < 0.1)
+          mid = cp;
+      }
+    aj_steady a = { 0 }, b = { 0 }, h = { 0 };
+    unsigned long ea = 0, eb = 0;
+    int sh_ = GSL_FAILURE, sa = GSL_FAILURE, sb = GSL_FAILURE;
+    if (mid != NULL)
+      {
+        q.freq = mid->value;
+        aj_hb_options ho;
+        aj_hb_options_default (&ho);
+        ho.accuracy = 1e-3 / DEG / 2;
+        aj_steady_options ms = mo;
+        ms.hb_start = mid->steady.h;
+        sh_ = aj_hb_steady (hb, &q, &ho, &ms, &h, &info);
+        sa = auto_from (&q, 1, mid->steady.h, &a, &ea);
+        sb = auto_from (&q, 0, mid->steady.h, &b, &eb);
+      }
+    ok (mid != NULL && sh_ == AJ_OK && h.unstable && fabs (h.p2p - mid->steady.p2p) * DEG < 1e-3
+        && sa == AJ_OK && sb == AJ_OK && !a.unstable && a.p2p == b.p2p && a.bias == b.bias
+        && a.periods == b.periods && a.periods > 0 && ea > eb && fabs (a.p2p - h.p2p) * DEG > 1,
+        "f = %.4g: from the unstable orbit (p2p %.4g deg) harmonic balance stays on it; auto falls back "
+        "to the search without the trial, to the bit (p2p %.4g deg, %lu periods, %lu evaluations of "
+        "which %lu the trial's)", q.freq, h.p2p * DEG, a.p2p * DEG, a.periods, ea, ea - eb);
+    aj_cont_free (c);
   }
 
   /* Errors. */
