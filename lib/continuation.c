@@ -90,6 +90,7 @@ struct aj_cont
   double acc, lo_theta, hi_theta;
   size_t ratio;                 /* samples per harmonic */
   int log_scale;
+  int by_freq;                  /* the parameter is freq: R_u in closed form */
   aj_cont_point *pts;
   double **zs;                  /* every point's z, for the on-branch test */
   size_t *hs, npts, cap;
@@ -296,17 +297,34 @@ augmented (aj_cont *c, size_t h, size_t n, const double z[], const double normal
   size_t m = 2 * h + 1, w = m + 1;
   double u = z[m];
   c->lu_fresh = 0;
-  int status = residual (c, h, n, z, u + FD_STEP, c->rp, NULL);
-  if (!status)
-    status = residual (c, h, n, z, u - FD_STEP, c->rm, NULL);
-  if (!status)
-    status = residual (c, h, n, z, u, c->r, c->jx);
-  if (status)
-    return status;
+  int status;
+  if (c->by_freq)
+    {
+      /* R_u in closed form: dR/df (hb.c) times df/du */
+      const aj_cont_options *o = &c->o;
+      double dfdu = c->log_scale ? value_of (c, u) * log (o->max / o->min) : o->max - o->min;
+      if ((status = residual (c, h, n, z, u, c->r, c->jx)))
+        return status;
+      aj__hb_dfreq (c->hb, z, c->rp);
+      for (size_t i = 0; i < m; i++)
+        c->rp[i] *= dfdu;
+    }
+  else
+    {
+      status = residual (c, h, n, z, u + FD_STEP, c->rp, NULL);
+      if (!status)
+        status = residual (c, h, n, z, u - FD_STEP, c->rm, NULL);
+      if (!status)
+        status = residual (c, h, n, z, u, c->r, c->jx);
+      if (status)
+        return status;
+      for (size_t i = 0; i < m; i++)
+        c->rp[i] = (c->rp[i] - c->rm[i]) / (2 * FD_STEP);
+    }
   for (size_t i = 0; i < m; i++)
     {
       memcpy (c->a + i * w, c->jx + i * m, m * sizeof *c->a);
-      c->a[i * w + m] = (c->rp[i] - c->rm[i]) / (2 * FD_STEP);
+      c->a[i * w + m] = c->rp[i];
     }
   memcpy (c->a + m * w, normal, w * sizeof *c->a);
   return AJ_OK;
@@ -772,7 +790,7 @@ parallel (aj_cont *c, unsigned need)
   clear_points (w);
   w->p = c->p, w->o = c->o, w->so = c->so;
   w->o.threads = 1;
-  w->acc = c->acc, w->ratio = c->ratio, w->log_scale = c->log_scale;
+  w->acc = c->acc, w->ratio = c->ratio, w->log_scale = c->log_scale, w->by_freq = c->by_freq;
   w->lo_theta = c->lo_theta, w->hi_theta = c->hi_theta;
   w->evals = 0, w->keep_w = 0, w->coarse = 0;
   for (size_t i = 0; i < c->nbp; i++)
@@ -1408,6 +1426,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
   c->evals = 0;
   c->keep_w = 0;
   c->log_scale = o->min > 0 && o->max / o->min >= 10;
+  c->by_freq = strcmp (o->param, "freq") == 0;
   c->lo_theta = p->theta_rest - o->spin_limit;
   c->hi_theta = p->theta_rest + o->spin_limit;
   unsigned branch = 0;

@@ -1140,6 +1140,25 @@ aj__hb_adopt (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[
   return AJ_OK;
 }
 
+void
+aj__hb_dfreq (aj_hb *hb, const double x[], double dr[])
+{
+  size_t n = hb->n, h = hb->h;
+  double w = AJ_TWO_PI * hb->p.freq, jw = hb->p.inertia * w;
+  /* dT/dw = T_omega domega/dw = T_omega dtheta/dtau at the samples (the
+     last evaluation's), its coefficients into g_omega (scratch here) */
+  for (size_t j = 0; j < n; j++)
+    hb->accel[j] = hb->d_omega[j] * hb->omega[j] / w;
+  analyse (hb, hb->accel, hb->g_omega);
+  dr[0] = -AJ_TWO_PI * hb->g_omega[0][0];
+  for (size_t k = 1; k <= h; k++)
+    {
+      double k2 = (double) (k * k);
+      dr[2 * k - 1] = AJ_TWO_PI * (-2 * jw * k2 * x[2 * k - 1] - 2 * hb->g_omega[k][0]);
+      dr[2 * k] = AJ_TWO_PI * (-2 * jw * k2 * x[2 * k] + 2 * hb->g_omega[k][1]);
+    }
+}
+
 const double *
 aj__hb_series (const aj_hb *hb, size_t *h, size_t *n)
 {

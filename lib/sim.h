@@ -73,6 +73,10 @@ int aj__steady_hb (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *
 int aj__hb_eval (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[],
                  double r[], double *jac);
 int aj__hb_adopt (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[]);
+/* dR/df at the series X of the last aj__hb_eval, in closed form (R depends
+   on f only through w: the inertia's J w^2 k^2 and omega = w dtheta/dtau
+   in the torque), into DR (2 H + 1). */
+void aj__hb_dfreq (aj_hb *hb, const double x[], double dr[]);
 int aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *out,
                     unsigned long *evals);
 /* The series X (aj_hb_residual's layout) of an orbit's harmonics 0..NHARM
