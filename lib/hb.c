@@ -141,15 +141,6 @@ aj_hb_alloc (size_t hmax)
   for (size_t j = 0; ok && j < n; j++)
     hb->sine[j] = sin (AJ_TWO_PI * (double) j / (double) n);
   ok &= (hb->perm = malloc (m * sizeof *hb->perm)) != NULL;
-  /* One plan pair per power of two up to nmax, on the same arrays (only
-     their first N entries are used): planning happens here alone. */
-  for (int i = 0; ok && (size_t) MIN_SAMPLES << i <= n; i++)
-    {
-      int ni = MIN_SAMPLES << i;
-      hb->r2c[i] = fftw_plan_dft_r2c_1d (ni, hb->buf, hb->spec, FFTW_ESTIMATE);
-      hb->c2r[i] = fftw_plan_dft_c2r_1d (ni, hb->spec, hb->buf, FFTW_ESTIMATE);
-      ok &= hb->r2c[i] != NULL && hb->c2r[i] != NULL;
-    }
   if (!ok)
     {
       aj_hb_free (hb);
@@ -185,6 +176,33 @@ aj_hb_free (aj_hb *hb)
 
 /* ------------------------------------------------------------ transforms */
 
+/* Run the transform of N samples (the inverse, c2r, with INVERSE) on the
+   workspace's arrays: one plan pair per power of two up to nmax, made on
+   first use, since most runs use a few of the sizes and planning the
+   largest costs milliseconds.  FFTW's planner is not thread-safe: its
+   calls are serialised with the library's others (point.c).  Without a
+   plan the output is NaN, which no Newton step accepts. */
+static void
+transform (aj_hb *hb, size_t n, int inverse)
+{
+  int i = plan_index (n);
+  fftw_plan *plan = inverse ? &hb->c2r[i] : &hb->r2c[i];
+  if (*plan == NULL)
+    {
+#pragma omp critical (aj_fftw_planner)
+      *plan = inverse ? fftw_plan_dft_c2r_1d ((int) n, hb->spec, hb->buf, FFTW_ESTIMATE)
+                      : fftw_plan_dft_r2c_1d ((int) n, hb->buf, hb->spec, FFTW_ESTIMATE);
+    }
+  if (*plan != NULL)
+    fftw_execute (*plan);
+  else if (inverse)
+    for (size_t j = 0; j < n; j++)
+      hb->buf[j] = NAN;
+  else
+    for (size_t k = 0; k <= n / 2; k++)
+      hb->spec[k][0] = hb->spec[k][1] = NAN;
+}
+
 /* Samples at tau_j = 2 pi j / N of the series X (layout of aj_hb_residual)
    differentiated D times in tau and multiplied by SCALE. */
 static void
@@ -204,7 +222,7 @@ synthesise (aj_hb *hb, const double x[], int d, double scale, double out[])
         }
       hb->spec[k][0] = f * re, hb->spec[k][1] = f * im;
     }
-  fftw_execute (hb->c2r[plan_index (n)]);
+  transform (hb, n, 1);
   memcpy (out, hb->buf, n * sizeof *out);
 }
 
@@ -214,7 +232,7 @@ analyse (aj_hb *hb, const double in[], fftw_complex *out)
 {
   size_t n = hb->n;
   memcpy (hb->buf, in, n * sizeof *in);
-  fftw_execute (hb->r2c[plan_index (n)]);
+  transform (hb, n, 0);
   for (size_t k = 0; k <= n / 2; k++)
     out[k][0] = hb->spec[k][0] / (double) n, out[k][1] = hb->spec[k][1] / (double) n;
 }
@@ -842,7 +860,7 @@ synthesise_shifted (aj_hb *hb, size_t k, double delta, double theta[], double dt
           double cn = c * c1 - s * s1;
           s = s * c1 + c * s1, c = cn;
         }
-      fftw_execute (hb->c2r[plan_index (k)]);
+      transform (hb, k, 1);
       memcpy (out[d], hb->buf, k * sizeof *hb->buf);
     }
 }
