@@ -263,9 +263,13 @@ continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, dou
       if (b > 0)
         aj_cli_blank_line (&cli);
       const aj_cont_point *first = aj_cont_get (c, br->first);
-      aj_cli_comment (&cli, "branch", "%u from %s, %s %g to %g: %s; %zu points, %zu events",
-                      first->branch, aj_branch_start_names[br->start], over_name, br->value,
-                      br->value_end, aj_branch_end_names[br->end], br->count, br->events);
+      char period[32] = "";
+      if (br->period > 1)
+        snprintf (period, sizeof period, ", period %uT", br->period);
+      aj_cli_comment (&cli, "branch", "%u from %s%s, %s %g to %g: %s; %zu points, %zu events",
+                      first->branch, aj_branch_start_names[br->start], period, over_name,
+                      br->value, br->value_end, aj_branch_end_names[br->end], br->count,
+                      br->events);
       double phase = NAN, lin_phase = NAN;
       for (size_t i = br->first; i < br->first + br->count; i++)
         {

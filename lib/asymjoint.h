@@ -779,7 +779,8 @@ extern const char *const aj_event_names[];        /* "-", "LP", "BP", "PD", "NS"
 
 typedef enum
 {
-  AJ_BRANCH_FROM_MIN, AJ_BRANCH_FROM_MAX, AJ_BRANCH_FROM_SEED, AJ_BRANCH_FROM_BP
+  AJ_BRANCH_FROM_MIN, AJ_BRANCH_FROM_MAX, AJ_BRANCH_FROM_SEED, AJ_BRANCH_FROM_BP,
+  AJ_BRANCH_FROM_PD             /* the period-2 orbits from a period doubling */
 } aj_branch_start;
 typedef enum
 {
@@ -830,6 +831,8 @@ typedef struct
   size_t first, count;      /* its points, aj_cont_get (first .. first + count - 1) */
   size_t events;
   double value, value_end;  /* the parameter at its first and last points */
+  unsigned period;          /* drive periods in its orbits' period: 1, or 2
+                               on a branch from a period doubling */
 } aj_cont_branch;
 
 typedef struct aj_cont aj_cont;

@@ -42,7 +42,8 @@
 
 const char *const aj_event_names[] = { "-", "LP", "BP", "PD", "NS", NULL };
 const char *const aj_branch_start_names[] = { "the range's low end", "the range's high end",
-                                              "a seed orbit", "a branch point", NULL };
+                                              "a seed orbit", "a branch point",
+                                              "a period doubling", NULL };
 const char *const aj_branch_end_names[] = { "reaches the end of the range",
                                             "leaves the joint's range",
                                             "closes on itself", "joins a known branch point",
@@ -91,9 +92,14 @@ struct aj_cont
   size_t *hs, npts, cap;
   aj_cont_branch *br;
   size_t nbr, brcap;
-  state *bps;                   /* branch points found, and whether followed */
+  state *bps;                   /* branch points found, whether followed, */
   int *bp_done;
+  unsigned *bp_period;          /* and the period of their branch */
   size_t nbp, bpcap;
+  state *pds;                   /* period doublings found on period-1 */
+  int *pd_done;                 /* branches, and whether followed */
+  size_t npd, pdcap;
+  unsigned period;              /* drive periods in the current branch's orbit */
   seed *seeds;
   size_t nseeds, seedcap;
   unsigned long evals;
@@ -151,6 +157,7 @@ clear_points (aj_cont *c)
   c->npts = 0;
   c->nbr = 0;
   c->nbp = 0;
+  c->npd = 0;
 }
 
 void
@@ -174,6 +181,9 @@ aj_cont_free (aj_cont *c)
   free (c->br);
   free (c->bps);
   free (c->bp_done);
+  free (c->bp_period);
+  free (c->pds);
+  free (c->pd_done);
   free (c->seeds);
   free (c);
 }
@@ -274,6 +284,7 @@ residual (aj_cont *c, size_t h, size_t n, const double z[], double u, double r[]
   int status = set_u (c, u);
   if (status)
     return status;
+  aj__hb_set_periods (c->hb, c->period);
   status = aj__hb_eval (c->hb, &c->p, h, n, z, r, jac);
   c->evals += n;
   return status;
@@ -466,6 +477,7 @@ static int
 measure (aj_cont *c, state *s)
 {
   int status = set_u (c, s->z[2 * s->h + 1]);
+  aj__hb_set_periods (c->hb, c->period);
   if (!status)
     status = aj__hb_adopt (c->hb, &c->p, s->h, s->n, s->z);
   unsigned long ev = 0;
@@ -700,7 +712,7 @@ static long
 known_bp (const aj_cont *c, const state *s)
 {
   for (size_t i = 0; i < c->nbp; i++)
-    if (same_point (c->bps[i].z, c->bps[i].h, s->z, s->h, 1e-5))
+    if (c->bp_period[i] == c->period && same_point (c->bps[i].z, c->bps[i].h, s->z, s->h, 1e-5))
       return (long) i;
   return -1;
 }
@@ -714,9 +726,60 @@ add_bp (aj_cont *c, const state *s, int done)
   if (d == NULL)
     AJ_FAIL (GSL_ENOMEM);
   c->bp_done = d;
+  unsigned *q = realloc (c->bp_period, c->bpcap * sizeof *q);
+  if (q == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->bp_period = q;
   c->bps[c->nbp] = *s;
+  c->bp_period[c->nbp] = c->period;
   c->bp_done[c->nbp++] = done;
   return AJ_OK;
+}
+
+static int
+add_pd (aj_cont *c, const state *s)
+{
+  if (reserve (&c->pds, &c->pdcap, c->npd + 1, sizeof *c->pds))
+    AJ_FAIL (GSL_ENOMEM);
+  int *d = realloc (c->pd_done, c->pdcap * sizeof *d);
+  if (d == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->pd_done = d;
+  c->pds[c->npd] = *s;
+  c->pd_done[c->npd++] = 0;
+  return AJ_OK;
+}
+
+/* S (a period-1 orbit, its tangent too) as a series of two drive periods
+   into D: harmonic k is the doubled series' 2k, at twice the samples (the
+   same instants a period), the odd harmonics 0.  GSL_EINVAL beyond HMAX. */
+static int
+doubled (const aj_cont *c, const state *s, state *d)
+{
+  size_t h = s->h, m = 2 * h + 1;
+  if (2 * h > c->hmax)
+    AJ_FAIL (GSL_EINVAL);
+  *d = *s;
+  d->h = 2 * h, d->n = 2 * s->n;
+  memset (d->z, 0, sizeof d->z);
+  memset (d->t, 0, sizeof d->t);
+  d->z[0] = s->z[0], d->t[0] = s->t[0];
+  for (size_t k = 1; k <= h; k++)
+    for (int j = 0; j < 2; j++)
+      d->z[4 * k - 1 + j] = s->z[2 * k - 1 + j], d->t[4 * k - 1 + j] = s->t[2 * k - 1 + j];
+  d->z[4 * h + 1] = s->z[m], d->t[4 * h + 1] = s->t[m];
+  return AJ_OK;
+}
+
+/* The size of the odd harmonics of a period-2 series: 0 on an orbit of
+   one period. */
+static double
+odd_part (const state *s)
+{
+  double r = 0;
+  for (size_t k = 1; k <= s->h; k += 2)
+    r = fmax (r, hypot (s->z[2 * k - 1], s->z[2 * k]));
+  return r;
 }
 
 /* A step from A of DS into B: corrected, its tangent. */
@@ -896,8 +959,24 @@ store_events (aj_cont *c, const struct event ev[], size_t nev, double end_at, un
       if (status)
         return status;
       br->events++;
+      if (ev[i].test == TEST_PD && c->period == 1 && (status = add_pd (c, &ev[i].s)))
+        return status;
       if (ev[i].test != TEST_BP)
         continue;
+      if (c->period == 2 && odd_part (&ev[i].s) <= 1e-5)
+        {
+          /* back on a period-1 orbit: at a period doubling of it (if it is
+             one found, the branch from it is this one) */
+          *joined = 1;
+          for (size_t j = 0; j < c->npd; j++)
+            {
+              state d;
+              if (doubled (c, &c->pds[j], &d) == AJ_OK
+                  && same_point (d.z, d.h, ev[i].s.z, ev[i].s.h, 1e-5))
+                c->pd_done[j] = 1;
+            }
+          return AJ_OK;
+        }
       long k = known_bp (c, &ev[i].s);
       if (k >= 0 && k != from_bp)
         {
@@ -920,7 +999,8 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
     AJ_FAIL (GSL_ENOMEM);
   aj_cont_branch *br = &c->br[c->nbr++];
   *br = (aj_cont_branch) { .start = from, .first = c->npts, .end = AJ_BRANCH_POINTS,
-                           .value = value_of (c, start->z[2 * start->h + 1]) };
+                           .value = value_of (c, start->z[2 * start->h + 1]),
+                           .period = c->period };
   state *a = malloc (sizeof *a), *b = malloc (sizeof *b);
   struct event *ev = malloc (NTESTS * sizeof *ev);
   int status = a && b && ev ? AJ_OK : aj__fail (GSL_ENOMEM);
@@ -1088,9 +1168,13 @@ solve_end (aj_cont *c, double u, state *s)
 }
 
 /* Both branches leaving the branch point BP along the null vector of
-   [R_x R_u] orthogonal to its tangent. */
+   [R_x R_u] orthogonal to its tangent; with PD (BP a period doubling's
+   orbit as a series of two periods, c->period 2) the one branch of
+   period-2 orbits, the PD's orbit its first point (the other way along
+   the null vector, in the odd harmonics, is the same orbit shifted by a
+   period). */
 static int
-switch_from (aj_cont *c, size_t k, const state *bp, unsigned *branch)
+switch_from (aj_cont *c, size_t k, const state *bp, int pd, unsigned *branch)
 {
   size_t m = 2 * bp->h + 1, w = m + 1;
   int status = augmented (c, bp->h, bp->n, bp->z, bp->t);
@@ -1119,7 +1203,7 @@ switch_from (aj_cont *c, size_t k, const state *bp, unsigned *branch)
   if (s == NULL)
     AJ_FAIL (GSL_ENOMEM);
   double eps = fmax (c->o.ds, 10 * c->o.ds_min);
-  for (int sgn = 1; sgn >= -1 && status == AJ_OK; sgn -= 2)
+  for (int sgn = 1; sgn >= (pd ? 1 : -1) && status == AJ_OK; sgn -= 2)
     {
       double zp[ZMAX], nrm[ZMAX];
       for (size_t i = 0; i < w; i++)
@@ -1129,9 +1213,30 @@ switch_from (aj_cont *c, size_t k, const state *bp, unsigned *branch)
         continue;               /* no second branch on this side */
       if (c->nbr >= c->o.max_branches)
         break;
-      /* (the BP itself, where [R_x R_u; t'] is singular, is the first
-         branch's row) */
-      status = follow (c, s, ++*branch, AJ_BRANCH_FROM_BP, (long) k);
+      if (!pd)
+        {
+          /* (the BP itself, where [R_x R_u; t'] is singular, is the first
+             branch's row) */
+          status = follow (c, s, ++*branch, AJ_BRANCH_FROM_BP, (long) k);
+          continue;
+        }
+      /* the PD's orbit first (its multipliers over two periods), then the
+         branch from S */
+      state *o = malloc (sizeof *o);
+      status = o ? AJ_OK : aj__fail (GSL_ENOMEM);
+      if (!status)
+        *o = *bp, status = measure (c, o);
+      if (!status)
+        status = store (c, o, *branch + 1, AJ_EVENT_NONE);
+      free (o);
+      if (!status)
+        status = follow (c, s, ++*branch, AJ_BRANCH_FROM_PD, -1);
+      aj_cont_branch *br = &c->br[c->nbr - 1];
+      if (!status || br->first == c->npts - br->count)
+        {
+          br->first--, br->count++;
+          br->value = c->pts[br->first].value;
+        }
     }
   free (s);
   return status;
@@ -1147,8 +1252,24 @@ switch_at (aj_cont *c, size_t k, unsigned *branch)
   if (bp == NULL)
     AJ_FAIL (GSL_ENOMEM);
   *bp = c->bps[k];
-  int status = switch_from (c, k, bp, branch);
+  c->period = c->bp_period[k];
+  int status = switch_from (c, k, bp, 0, branch);
   free (bp);
+  return status;
+}
+
+/* The period-2 branch from period doubling K. */
+static int
+switch_pd (aj_cont *c, size_t k, unsigned *branch)
+{
+  state *pd = malloc (sizeof *pd);
+  if (pd == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  int status = AJ_OK;
+  c->period = 2;
+  if (doubled (c, &c->pds[k], pd) == AJ_OK)
+    status = switch_from (c, k, pd, 1, branch);
+  free (pd);
   return status;
 }
 
@@ -1216,6 +1337,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
   c->ratio = 0;
   c->evals = 0;
   c->keep_w = 0;
+  c->period = 1;
   c->log_scale = o->min > 0 && o->max / o->min >= 10;
   c->lo_theta = p->theta_rest - o->spin_limit;
   c->hi_theta = p->theta_rest + o->spin_limit;
@@ -1247,13 +1369,24 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
         continue;
       status = follow_start (c, s, 0, AJ_BRANCH_FROM_SEED, &branch);
     }
-  /* Branch switching, until no branch point is left unfollowed. */
-  for (size_t k = 0; o->branch_switch && k < c->nbp && status == AJ_OK; k++)
-    if (!c->bp_done[k])
-      {
-        c->bp_done[k] = 1;
-        status = switch_at (c, k, &branch);
-      }
+  /* Branch switching, until no branch point is left unfollowed; then
+     the period-2 branch at each period doubling of a period-1 branch (and
+     the branch points found on those). */
+  while (o->branch_switch && status == AJ_OK)
+    {
+      size_t k = 0, j = 0;
+      while (k < c->nbp && c->bp_done[k])
+        k++;
+      while (j < c->npd && c->pd_done[j])
+        j++;
+      if (k < c->nbp)
+        c->bp_done[k] = 1, status = switch_at (c, k, &branch);
+      else if (j < c->npd)
+        c->pd_done[j] = 1, status = switch_pd (c, j, &branch);
+      else
+        break;
+    }
+  c->period = 1;
   free (s);
   c->nseeds = 0;
   return status;

@@ -1,5 +1,6 @@
 /* hb.c: the periodic orbit by harmonic balance.  theta(tau), tau = w t +
-   phase, is a truncated Fourier series; the residual J theta'' - T is
+   phase, is a truncated Fourier series (for continuation's period-q
+   orbits, tau = (w t + phase) / q, the drive at q tau); the residual J theta'' - T is
    taken by alternating frequency-time (FFTW, plans made once per
    workspace) with the model's own torque at the samples, and solved by
    Newton with GSL's LU on the analytic Jacobian (the Galerkin projection
@@ -67,6 +68,9 @@ struct aj_hb
   aj_params p;                  /* the model of the drive samples and series */
   size_t h, n;                  /* harmonics and samples of the series */
   size_t n_drive;               /* samples the drive is sampled at (0: none) */
+  unsigned q;                   /* drive periods in the series' period: the series
+                                   is in tau = (w t + phase) / q (1; 2 on a
+                                   branch from a period doubling) */
   int solved;
   unsigned long evals;
   unsigned long budget;         /* evals at most (0: no limit; the automatic trial's) */
@@ -99,6 +103,13 @@ plan_index (size_t n)
   return i;
 }
 
+/* The series' base frequency, rad per unit time: the drive's over q. */
+static inline double
+base_w (const aj_hb *hb)
+{
+  return AJ_TWO_PI * hb->p.freq / (double) hb->q;
+}
+
 aj_hb *
 aj_hb_alloc (size_t hmax)
 {
@@ -108,6 +119,7 @@ aj_hb_alloc (size_t hmax)
   if (hb == NULL)
     return NULL;
   hb->hmax = hmax;
+  hb->q = 1;
   /* room for the aliasing check (twice the samples) at up to 8 per harmonic */
   hb->nmax = samples_for (hmax, MAX_RATIO * 2);
   if (plan_index (hb->nmax) >= MAX_PLANS)
@@ -240,7 +252,7 @@ project (const fftw_complex *g, size_t row, long l, int sine)
 }
 
 /* The drive's clipped activations at the samples, as the model takes them
-   (every drive is a function of sin (tau): the workspace's table). */
+   (every drive is a function of sin (q tau): the workspace's table). */
 static void
 sample_drive (aj_hb *hb)
 {
@@ -250,7 +262,7 @@ sample_drive (aj_hb *hb)
   for (size_t j = 0; j < hb->n; j++)
     {
       double A[2];
-      aj__drive_at_sine (&hb->p, hb->p.amplitude, hb->sine[j * stride], A);
+      aj__drive_at_sine (&hb->p, hb->p.amplitude, hb->sine[j * stride * hb->q % hb->nmax], A);
       hb->u[0][j] = aj__clip (A[0]);
       hb->u[1][j] = aj__clip (A[1]);
     }
@@ -275,7 +287,7 @@ evaluate_known (aj_hb *hb, const double x[], double r[], double *jac, double *tr
 {
   const aj_params *p = &hb->p;
   size_t n = hb->n, h = hb->h, m = 2 * h + 1;
-  double w = AJ_TWO_PI * p->freq, jw2 = p->inertia * w * w;
+  double w = base_w (hb), jw2 = p->inertia * w * w;
   synthesise (hb, x, 0, 1, hb->theta);
   synthesise (hb, x, 1, w, hb->omega);
   for (size_t j = 0; j < n; j++)
@@ -403,7 +415,7 @@ linear_start (aj_hb *hb, double acc, size_t *h0)
     return status;
   set_size (hb, hb->hmax, samples_for (hb->hmax, 4));
   size_t n = hb->n;
-  double w = AJ_TWO_PI * p->freq, b[2] = { lin.b[AJ_FL], lin.b[AJ_EXT] };
+  double w = base_w (hb), b[2] = { lin.b[AJ_FL], lin.b[AJ_EXT] };
   double u0[2] = { aj__clip (p->op_fl), aj__clip (p->op_ext) };
   /* the input's combined torque sum_i b_i (u_i - u_i*), transformed once */
   for (size_t j = 0; j < n; j++)
@@ -488,7 +500,7 @@ newton (aj_hb *hb, const aj_hb_options *o, double acc, double tol, unsigned *ste
      (what the series leaves unbalanced, above its harmonics) as an angle
      through the smallest dynamic stiffness |k - J (n w)^2 + i c n w| of a
      harmonic n > H, k and c the period's mean -dT/dtheta, -dT/domega. */
-  double w = AJ_TWO_PI * hb->p.freq, kbar = -hb->g_theta[0][0], cbar = -hb->g_omega[0][0];
+  double w = base_w (hb), kbar = -hb->g_theta[0][0], cbar = -hb->g_omega[0][0];
   double kdyn = INFINITY;
   for (size_t nn = h + 1; nn <= hb->n / 2; nn++)
     {
@@ -699,10 +711,23 @@ aj_hb_state (const aj_hb *hb, double t, double y[AJ_DIM])
 {
   if (!hb->solved)
     AJ_FAIL (GSL_EINVAL);
-  double w = AJ_TWO_PI * hb->p.freq, d[3];
-  series_at (hb, w * t + hb->p.phase, d);
+  double w = base_w (hb), d[3];
+  series_at (hb, (AJ_TWO_PI * hb->p.freq * t + hb->p.phase) / (double) hb->q, d);
   y[0] = d[0], y[1] = w * d[1];
   return AJ_OK;
+}
+
+/* Harmonics 0..NHARM of the series' harmonics STRIDE n into H[n]. */
+static void
+harmonics (const aj_hb *hb, size_t nharm, size_t stride, aj_harmonic h[])
+{
+  for (size_t k = 0; k <= nharm; k++)
+    {
+      size_t ks = k * stride;
+      double a = ks == 0 ? hb->x[0] : ks <= hb->h ? hb->x[2 * ks - 1] : 0;
+      double b = ks >= 1 && ks <= hb->h ? hb->x[2 * ks] : 0;
+      aj__harmonic_from_complex (gsl_complex_rect (a, -b), (int) k, &h[k]);
+    }
 }
 
 int
@@ -710,12 +735,7 @@ aj_hb_harmonics (const aj_hb *hb, size_t nharm, aj_harmonic h[])
 {
   if (!hb->solved)
     AJ_FAIL (GSL_EINVAL);
-  for (size_t k = 0; k <= nharm; k++)
-    {
-      double a = k == 0 ? hb->x[0] : k <= hb->h ? hb->x[2 * k - 1] : 0;
-      double b = k >= 1 && k <= hb->h ? hb->x[2 * k] : 0;
-      aj__harmonic_from_complex (gsl_complex_rect (a, -b), (int) k, &h[k]);
-    }
+  harmonics (hb, nharm, 1, h);
   return AJ_OK;
 }
 
@@ -776,9 +796,9 @@ expm2 (const double wm[4], double e[4])
 static void
 variational_matrix (aj_hb *hb, double tau, double a[4])
 {
-  double d[3], A[2], w = AJ_TWO_PI * hb->p.freq;
+  double d[3], A[2], w = base_w (hb);
   series_at (hb, tau, d);
-  aj__drive_at_phase (&hb->p, hb->p.amplitude, tau, A);
+  aj__drive_at_phase (&hb->p, hb->p.amplitude, (double) hb->q * tau, A);
   double u[2] = { aj__clip (A[0]), aj__clip (A[1]) };
   aj_torque tq;
   aj_model_torque (&hb->p, d[0], w * d[1], u, &tq);
@@ -822,12 +842,12 @@ synthesise_shifted (aj_hb *hb, size_t k, double delta, double theta[], double dt
 static void
 variational_samples (aj_hb *hb, size_t k, double delta, double a2[], double a3[])
 {
-  double w = AJ_TWO_PI * hb->p.freq;
+  double w = base_w (hb);
   synthesise_shifted (hb, k, delta, a2, a3);
   for (size_t i = 0; i < k; i++)
     {
       double A[2], tau = AJ_TWO_PI * (double) i / (double) k + delta;
-      aj__drive_at_phase (&hb->p, hb->p.amplitude, tau, A);
+      aj__drive_at_phase (&hb->p, hb->p.amplitude, (double) hb->q * tau, A);
       double u[2] = { aj__clip (A[0]), aj__clip (A[1]) };
       aj_torque tq;
       aj_model_torque (&hb->p, a2[i], w * a3[i], u, &tq);
@@ -844,7 +864,7 @@ variational_samples (aj_hb *hb, size_t k, double delta, double a2[], double a3[]
 static void
 monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
 {
-  double period = 1 / hb->p.freq, h = period / (double) k, w = AJ_TWO_PI * hb->p.freq;
+  double period = (double) hb->q / hb->p.freq, h = period / (double) k, w = base_w (hb);
   double g = sqrt (3.0) / 6, cm = sqrt (3.0) / 12 * h * h;
   int sampled = k > 2 * hb->h && k <= hb->nmax && k == samples_for (k, 1);
   if (sampled)
@@ -1004,9 +1024,11 @@ aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *o
   out->newton = 0;
   out->shot = 0;
   out->turns = 0;
-  aj_hb_harmonics (hb, so->nharm, out->h);
-  /* The series is in tau = w t + p->phase; harmonics are quoted relative
-     to sin (n (w t + so->phase)). */
+  /* The drive's harmonics n are the series' q n (a period-q orbit's
+     others, its subharmonics, are not among them). */
+  harmonics (hb, so->nharm, hb->q, out->h);
+  /* The series is in tau = (w t + p->phase) / q; harmonics are quoted
+     relative to sin (n (w t + so->phase)). */
   double shift = p->phase - so->phase;
   for (size_t k = 1; k <= so->nharm; k++)
     {
@@ -1069,6 +1091,16 @@ aj__hb_adopt (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[
   memset (hb->x + 2 * h + 1, 0, 2 * (hb->hmax - h) * sizeof *hb->x);
   hb->solved = 1;
   return AJ_OK;
+}
+
+void
+aj__hb_set_periods (aj_hb *hb, unsigned q)
+{
+  if (q == hb->q || q < 1)
+    return;
+  hb->q = q;
+  hb->n_drive = 0;
+  hb->solved = 0;
 }
 
 const double *

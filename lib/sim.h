@@ -79,6 +79,12 @@ int aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_stead
    relative to sin (n (w t + phase0)), for a series in tau = w t + phase,
    SHIFT = phase - phase0. */
 void aj__hb_from_harmonics (const aj_harmonic h[], size_t nharm, double shift, double x[]);
+/* Series of Q drive periods from here on (continuation's period-doubled
+   branches; 1 as allocated): the series is in tau = (w t + phase) / Q, the
+   drive at Q tau, the Floquet multipliers those of the Q T orbit, and
+   aj__hb_measure's harmonics the drive's (the series' Q n) with the
+   extrema and mean over Q T.  A change forgets the series. */
+void aj__hb_set_periods (aj_hb *hb, unsigned q);
 /* The series last solved for or adopted (NULL if none), and its size. */
 const double *aj__hb_series (const aj_hb *hb, size_t *h, size_t *n);
 /* The samples for H harmonics at RATIO samples a harmonic (a power of two). */

@@ -4,8 +4,9 @@
 # the floquet column says), its events against plain sweeps that know
 # nothing of continuation (the fold is where a sweep from the linear orbit
 # jumps off the low branch; slow sweeps up and down differ exactly between
-# the located events), --over against single points, and the usage
-# errors.  The library's numbers (every event against shooting's
+# the located events), the period-2 branches from the period doublings
+# (marked, starting on the PD's row, stable exactly down to their own
+# PD), --over against single points, and the usage errors.  The library's numbers (every event against shooting's
 # multipliers) are checked in t-cont.
 . "$top_srcdir/tests/lib.sh"
 
@@ -22,18 +23,47 @@ grep '^# freq p2p_deg ' "$TMP/frc" | grep -q 'floquet branch stable event$'
 ok $? "the columns end with branch, stable, event"
 nb=$(grep -c '^# branch = ' "$TMP/frc")
 nblank=$(grep -c '^$' "$TMP/frc")
-[ "$nb" = 4 ] && [ "$nblank" = 3 ]
-ok $? "four branches, a blank line between them ($nb, $nblank)"
+[ "$nb" = 6 ] && [ "$nblank" = 5 ]
+ok $? "six branches, a blank line between them ($nb, $nblank)"
 # Each block (between blank lines) is one branch, numbered in order.
 awk 'BEGIN { b = 1 } /^$/ { b++; next } /^#/ { next }
      $(NF - 2) != b { bad = 1 } END { exit bad }' "$TMP/frc"
 ok $? "each block's rows carry its branch number"
-# (an event's row has a multiplier on the unit circle: either way)
-awk '!/^#/ && NF && $NF == "-" { if (($(NF - 1) == 1) != ($20 < 1)) bad = 1 } END { exit bad }' "$TMP/frc"
+# (an event's row has a multiplier on the unit circle: either way; so has
+# a period-2 branch's first row, the PD's orbit over two periods)
+awk '/^# branch = / { first = 1; next } /^#/ || !NF { next }
+     $NF == "-" && !(first && $(NF - 2) > 4) { if (($(NF - 1) == 1) != ($20 < 1)) bad = 1 }
+     { first = 0 } END { exit bad }' "$TMP/frc"
 ok $? "stable is 1 exactly where the largest multiplier (floquet) is below 1"
 events=$(rows "$TMP/frc" | awk '$NF != "-" { printf "%s%s", sep, $NF; sep = " " }')
-[ "$events" = "LP BP PD PD" ]
-ok $? "events in branch order: LP BP PD PD ($events)"
+[ "$events" = "LP BP PD PD PD PD" ]
+ok $? "events in branch order: LP BP PD PD PD PD ($events)"
+# The period-2 branches: marked in their comments (and only they), one
+# from each PD of branches 3 and 4, its first row that PD's (every column
+# but branch, stable, event and floquet, the multiplier now over two
+# periods: the same orbit to rounding), stable from there exactly down to
+# its own PD (f_pd2 < f < f_pd; AUTO-07p finds it at 13.642).
+[ "$(grep -c '^# branch = [56] from a period doubling, period 2T, freq ' "$TMP/frc")" = 2 ] \
+  && [ "$(grep -c 'period 2T' "$TMP/frc")" = 2 ]
+ok $? "branches 5 and 6 from the period doublings, marked period 2T"
+awk '/^#/ || !NF { next }
+     $NF == "PD" && $(NF - 2) <= 4 { pd[$(NF - 2) + 2] = $0; next }
+     $(NF - 2) > 4 && !seen[$(NF - 2)]++ { first[$(NF - 2)] = $0 }
+     END { for (b = 5; b <= 6; b++) {
+             if (!(b in pd) || !(b in first)) exit 1
+             n = split(pd[b], x); split(first[b], y)
+             for (k = 1; k <= 19; k++) { d = x[k] - y[k]; if (d < 0) d = -d
+                                         if (d > 1e-9 * (1 + (x[k] < 0 ? -x[k] : x[k]))) exit 1 } }
+           }' "$TMP/frc"
+ok $? "each period-2 branch starts on the PD's row (its orbit and f to 1e-9)"
+f_pd=$(rows "$TMP/frc" | awk '$NF == "PD" { print $1; exit }')
+for b in 5 6; do
+  rows "$TMP/frc" | awk -v b=$b -v pd="$f_pd" '$(NF - 2) == b && $NF == "PD" { pd2 = $1 }
+    $(NF - 2) == b { n++; if (n > 1 && $NF == "-") { f[n] = $1; s[n] = $(NF - 1) } }
+    END { for (i in f) if ((s[i] == 1) != (f[i] > pd2 && f[i] < pd)) bad = 1
+          print "# branch " b ": PD at " pd2; exit bad || !(pd2 < pd && pd2 > pd - 0.1) }'
+  ok $? "branch $b: stable exactly between its own PD and the first ($f_pd)"
+done
 rows "$TMP/frc" | awk '$NF == "-" || $NF == "LP" || $NF == "BP" || $NF == "PD" || $NF == "NS" { n++ }
   END { exit n != NR }'
 ok $? "every event field is -, LP, BP, PD or NS"
@@ -61,7 +91,6 @@ ok $? "LP: 0.001 below it shooting finds the low branch (p2p $p_lo, fold $p_lp),
 # 13.642).  Differ: more than 1 deg apart in p2p (the branches are 50 to
 # 100 deg apart there; outside the band both sweeps land on one orbit, to
 # the accuracy).
-f_pd=$(rows "$TMP/frc" | awk '$NF == "PD" { print $1; exit }')
 for way in up down; do
   "$BIN/aj-sweep" --fmin 13 --fmax 17 --points 81 --sweep $way --accuracy 1e-4 --quiet 2> /dev/null \
     | rows /dev/stdin | awk '{ print $1, $2 }' | sort -g > "$TMP/sweep-$way"

@@ -10,6 +10,12 @@
      the event; at period doubling a multiplier passes -1 linearly.
    - The symmetry: the joint (mu_m 1, op 0) is odd about theta_rest under
      a half-period shift, so the branch pair from the BP is a mirror pair.
+   - The period-2 branch from each period doubling: its first point is the
+     PD's orbit (same f, p2p, bias; its multipliers over two periods the
+     squares of the PD's), its stable points the orbits of period 2/f that
+     shooting over two drive periods (Newton on the two-period map, here)
+     finds from them, its own period doubling where that map's multiplier
+     passes -1.
    - A smaller step finds the same events; the small-amplitude limit is the
      linear prediction, with no event; the error codes. */
 #include <config.h>
@@ -25,6 +31,112 @@
 
 static aj_params p;
 static aj_point *shooter;
+static aj_sim_options sim;
+
+/* An orbit of two drive periods by shooting, from Y0 (the state at t =
+   0): Newton on y -> phi (2 / f, y), phi the integration at sim's rtol
+   (1e-12), its Jacobian by central differences (step 1e-6 of the state's
+   scale: error of order 1e-12, far below the multipliers' tolerance
+   below).  Then p2p over the two periods from 4096 samples, each
+   extremum refined by the parabola through it and its neighbours (error
+   of order dt^3 theta''': below 1e-9 rad at f = 13.7), the mean (the
+   trapezoid rule: spectrally accurate on a periodic orbit) and the
+   Jacobian's eigenvalues, the multipliers. */
+typedef struct
+{
+  double p2p, bias, y0[2];
+  gsl_complex mu[2];
+} orbit2;
+
+static int
+two_period_map (aj_sim *s, double f, const double y[2], double out[2])
+{
+  int status = aj_sim_reset (s, 0, y);
+  if (!status)
+    status = aj_sim_run (s, 2 / f, NULL, NULL);
+  aj_sim_state (s, out);
+  return status;
+}
+
+static int
+shoot2 (double f, const double y0[2], orbit2 *o)
+{
+  aj_params q = p;
+  q.freq = f;
+  aj_sim *s = aj_sim_alloc (&q, &sim);
+  if (s == NULL)
+    return GSL_ENOMEM;
+  double y[2] = { y0[0], y0[1] }, scale[2] = { 1, 2 * M_PI * f }, jac[4], fy[2];
+  int status = AJ_OK, it;
+  for (it = 0; it < 20 && !status; it++)
+    {
+      status = two_period_map (s, f, y, fy);
+      for (int j = 0; j < 2 && !status; j++)
+        {
+          double yp[2] = { y[0], y[1] }, ym[2] = { y[0], y[1] }, fp[2], fm[2];
+          double h = 1e-6 * scale[j];
+          yp[j] += h, ym[j] -= h;
+          status = two_period_map (s, f, yp, fp) || two_period_map (s, f, ym, fm);
+          for (int i = 0; i < 2; i++)
+            jac[2 * i + j] = (fp[i] - fm[i]) / (2 * h);
+        }
+      /* (J - I) dy = phi (y) - y */
+      double a = jac[0] - 1, b = jac[1], c = jac[2], d = jac[3] - 1, det = a * d - b * c;
+      double r0 = fy[0] - y[0], r1 = fy[1] - y[1];
+      double d0 = (d * r0 - b * r1) / det, d1 = (a * r1 - c * r0) / det;
+      y[0] -= d0, y[1] -= d1;
+      if (fabs (d0) < 1e-11 && fabs (d1) < 1e-11 * scale[1])
+        break;
+    }
+  if (!status && it == 20)
+    status = AJ_ENOCONVERGE;
+  enum { N = 4096 };
+  static double t[N], ys[2 * N];
+  for (int i = 0; i < N; i++)
+    t[i] = 2 / f * i / N;
+  if (!status && !(status = aj_sim_reset (s, 0, y)))
+    status = aj_sim_sample (s, 2 / f, t, N, ys);
+  aj_sim_free (s);
+  if (status)
+    return status;
+  int hi = 0, lo = 0;
+  double mean = 0;
+  for (int i = 0; i < N; i++)
+    {
+      mean += ys[2 * i] / N;
+      hi = ys[2 * i] > ys[2 * hi] ? i : hi;
+      lo = ys[2 * i] < ys[2 * lo] ? i : lo;
+    }
+  double ext[2];
+  for (int k = 0; k < 2; k++)
+    {
+      int i = k ? lo : hi;
+      double a = ys[2 * ((i + N - 1) % N)], b = ys[2 * i], c = ys[2 * ((i + 1) % N)];
+      ext[k] = b + (c - a) * (c - a) / (8 * (2 * b - a - c));
+    }
+  o->p2p = ext[0] - ext[1];
+  o->bias = mean - p.theta_rest;
+  o->y0[0] = y[0], o->y0[1] = y[1];
+  double tr = jac[0] + jac[3], det = jac[0] * jac[3] - jac[1] * jac[2], disc = tr * tr / 4 - det;
+  for (int k = 0; k < 2; k++)
+    o->mu[k] = disc >= 0 ? gsl_complex_rect (tr / 2 + (k ? -1 : 1) * sqrt (disc), 0)
+                         : gsl_complex_rect (tr / 2, (k ? -1 : 1) * sqrt (-disc));
+  return AJ_OK;
+}
+
+/* The real multiplier of MU[2] nearest TARGET. */
+static double
+nearest_of (const gsl_complex mu[2], double target)
+{
+  double best = NAN;
+  for (int i = 0; i < 2; i++)
+    {
+      double re = GSL_REAL (mu[i]);
+      if (fabs (GSL_IMAG (mu[i])) < 1e-12 && (isnan (best) || fabs (re - target) < fabs (best - target)))
+        best = re;
+    }
+  return best;
+}
 
 /* Shooting from Y0 (NULL: the linear orbit) at F; unstable orbits too. */
 static int
@@ -40,14 +152,7 @@ shoot (double f, const double y0[2], aj_steady *out)
 static double
 nearest (const aj_steady *st, double target)
 {
-  double best = NAN;
-  for (int i = 0; i < 2; i++)
-    {
-      double re = GSL_REAL (st->floquet[i]);
-      if (fabs (GSL_IMAG (st->floquet[i])) < 1e-12 && (isnan (best) || fabs (re - target) < fabs (best - target)))
-        best = re;
-    }
-  return best;
+  return nearest_of (st->floquet, target);
 }
 
 static double
@@ -56,6 +161,41 @@ multiplier_gap (const gsl_complex a[2], const gsl_complex b[2])
   double d1 = fmax (gsl_complex_abs (gsl_complex_sub (a[0], b[0])), gsl_complex_abs (gsl_complex_sub (a[1], b[1])));
   double d2 = fmax (gsl_complex_abs (gsl_complex_sub (a[0], b[1])), gsl_complex_abs (gsl_complex_sub (a[1], b[0])));
   return fmin (d1, d2);
+}
+
+/* The stable points (not events) of the branches of PERIOD among points
+   FIRST .. LAST - 1, every STEP-th, against shooting (over PERIOD drive
+   periods) from their orbits: the largest gaps in p2p, bias and the
+   multipliers into W; the points compared. */
+static size_t
+against_shooting (const aj_cont *c, unsigned period, size_t first, size_t last, size_t step,
+                  double w[3])
+{
+  size_t n = 0;
+  w[0] = w[1] = w[2] = 0;
+  for (size_t i = first; i < last; i += step)
+    {
+      const aj_cont_point *q = aj_cont_get (c, i);
+      if (!q->stable || q->event != AJ_EVENT_NONE
+          || aj_cont_branch_get (c, q->branch - 1)->period != period)
+        continue;
+      orbit2 o;
+      aj_steady st;
+      int status = period == 2 ? shoot2 (q->value, q->steady.y0, &o)
+                               : shoot (q->value, q->steady.y0, &st);
+      if (status)
+        {
+          w[0] = INFINITY;
+          continue;
+        }
+      if (period != 2)
+        o = (orbit2) { .p2p = st.p2p, .bias = st.bias, .mu = { st.floquet[0], st.floquet[1] } };
+      w[0] = fmax (w[0], fabs (o.p2p - q->steady.p2p));
+      w[1] = fmax (w[1], fabs (o.bias - q->steady.bias));
+      w[2] = fmax (w[2], multiplier_gap (o.mu, q->steady.floquet));
+      n++;
+    }
+  return n;
 }
 
 /* The point before event E on its branch (the side the branch came from). */
@@ -102,9 +242,8 @@ event_of (const aj_cont *c, aj_event ev, unsigned *count)
 int
 main (void)
 {
-  plan (27);
+  plan (38);
   aj_params_default (&p);
-  aj_sim_options sim;
   aj_sim_options_default (&sim);
   sim.rtol = 1e-12, sim.atol = 1e-15;
   aj_steady_options so;
@@ -120,22 +259,29 @@ main (void)
   aj_steady_options_default (&mo, &p);
   aj_cont *c = aj_cont_alloc (64);
   int status = aj_cont_run (c, &p, &co, &mo);
-  ok (status == AJ_OK && aj_cont_branches (c) == 4,
-      "a = 1, f 1..40: four branches (%s; %zu)", aj_strerror (status), aj_cont_branches (c));
+  ok (status == AJ_OK && aj_cont_branches (c) == 6,
+      "a = 1, f 1..40: six branches (%s; %zu)", aj_strerror (status), aj_cont_branches (c));
   const aj_cont_branch *b1 = aj_cont_branch_get (c, 0), *b2 = aj_cont_branch_get (c, 1);
   ok (b1 && b2 && b1->start == AJ_BRANCH_FROM_MIN && b2->start == AJ_BRANCH_FROM_MAX
       && aj_cont_branch_get (c, 2)->start == AJ_BRANCH_FROM_BP
-      && aj_cont_branch_get (c, 3)->start == AJ_BRANCH_FROM_BP,
-      "from the low end, the high end (a branch the low one does not reach), and two from the BP");
+      && aj_cont_branch_get (c, 3)->start == AJ_BRANCH_FROM_BP
+      && aj_cont_branch_get (c, 4)->start == AJ_BRANCH_FROM_PD
+      && aj_cont_branch_get (c, 5)->start == AJ_BRANCH_FROM_PD,
+      "from the low end, the high end (a branch the low one does not reach), two from the BP, "
+      "one from each PD");
+  int periods_ok = 1;
+  for (size_t b = 0; b < aj_cont_branches (c); b++)
+    periods_ok &= aj_cont_branch_get (c, b)->period == (b < 4 ? 1u : 2u);
+  ok (periods_ok, "the branches from the PDs are of period 2, the others of period 1");
 
   unsigned nlp, nbp, npd, nns;
   const aj_cont_point *lp = event_of (c, AJ_EVENT_LP, &nlp);
   const aj_cont_point *bp = event_of (c, AJ_EVENT_BP, &nbp);
   const aj_cont_point *pd = event_of (c, AJ_EVENT_PD, &npd);
   event_of (c, AJ_EVENT_NS, &nns);
-  ok (nlp == 1 && nbp == 1 && npd == 2 && nns == 0 && lp->branch == 1 && bp->branch == 2,
-      "one fold (branch 1), one branch point (branch 2), a PD on each branch from it, no torus "
-      "(%u %u %u %u)", nlp, nbp, npd, nns);
+  ok (nlp == 1 && nbp == 1 && npd == 4 && nns == 0 && lp->branch == 1 && bp->branch == 2,
+      "one fold (branch 1), one branch point (branch 2), a PD on each branch from it and on each "
+      "period-2 branch, no torus (%u %u %u %u)", nlp, nbp, npd, nns);
   diag ("LP f = %.10g p2p %.8g deg; BP f = %.10g p2p %.8g deg; PD f = %.10g bias %.8g deg",
         lp->value, lp->steady.p2p * DEG, bp->value, bp->steady.p2p * DEG, pd->value,
         pd->steady.bias * DEG);
@@ -145,24 +291,9 @@ main (void)
      p2p within 2e-9 rad (1.2e-7 deg) and shooting's own error (rtol 1e-12)
      far below; the target is 1e-4 deg.  The multipliers: HB's Floquet
      tolerance is 1e-7 on the trace and determinant (the target 1e-6). */
-  double worst_p2p = 0, worst_bias = 0, worst_mu = 0;
-  size_t compared = 0;
-  for (size_t i = 0; i < aj_cont_count (c); i += 2)
-    {
-      const aj_cont_point *q = aj_cont_get (c, i);
-      if (!q->stable || q->event != AJ_EVENT_NONE)
-        continue;
-      aj_steady st;
-      if (shoot (q->value, q->steady.y0, &st))
-        {
-          worst_p2p = INFINITY;
-          continue;
-        }
-      worst_p2p = fmax (worst_p2p, fabs (st.p2p - q->steady.p2p));
-      worst_bias = fmax (worst_bias, fabs (st.bias - q->steady.bias));
-      worst_mu = fmax (worst_mu, multiplier_gap (st.floquet, q->steady.floquet));
-      compared++;
-    }
+  double w1[3];
+  size_t compared = against_shooting (c, 1, 0, aj_cont_count (c), 2, w1);
+  double worst_p2p = w1[0], worst_bias = w1[1], worst_mu = w1[2];
   diag ("%zu stable points: p2p within %.3g deg, bias %.3g deg, multipliers %.3g", compared,
         worst_p2p * DEG, worst_bias * DEG, worst_mu);
   ok (compared >= 30, "at least 30 stable points compared (%zu)", compared);
@@ -206,11 +337,60 @@ main (void)
   /* The mirror pair: same f, opposite bias, same p2p. */
   const aj_cont_point *pd2 = NULL;
   for (size_t i = 0; i < aj_cont_count (c); i++)
-    if (aj_cont_get (c, i)->event == AJ_EVENT_PD && aj_cont_get (c, i) != pd)
+    if (aj_cont_get (c, i)->event == AJ_EVENT_PD && aj_cont_get (c, i)->branch == 4)
       pd2 = aj_cont_get (c, i);
   is_double (pd2->value, pd->value, 1e-9, "the two PDs at one frequency");
   is_double (pd2->steady.bias + pd->steady.bias, 0, 1e-9, "... with opposite biases");
   is_double (pd2->steady.p2p, pd->steady.p2p, 1e-9, "... and the same p2p");
+
+  /* The period-2 branch from the PD of branch 3 (branch 5).  Its first
+     point is the PD's orbit as a series of two periods: the same f and
+     orbit (p2p and bias from the same coefficients, measured at the same
+     instants: to rounding), its multipliers over two periods the squares
+     of the PD's (a second Magnus integration, over 2T: HB's Floquet
+     tolerance, 1e-7 on the trace, with room). */
+  const aj_cont_branch *b5 = aj_cont_branch_get (c, 4);
+  const aj_cont_point *o5 = aj_cont_get (c, b5->first);
+  is_double (o5->value, pd->value, 1e-12, "period 2: the branch starts at the PD's f");
+  is_double (o5->steady.p2p * DEG, pd->steady.p2p * DEG, 1e-9, "... on its orbit (p2p, deg)");
+  is_double (o5->steady.bias * DEG, pd->steady.bias * DEG, 1e-9, "... (bias, deg)");
+  gsl_complex sq[2] = { gsl_complex_mul (pd->steady.floquet[0], pd->steady.floquet[0]),
+                        gsl_complex_mul (pd->steady.floquet[1], pd->steady.floquet[1]) };
+  is_double (multiplier_gap (sq, o5->steady.floquet), 0, 1e-6,
+             "... its multipliers over two periods the squares of the PD's");
+  /* Its stable points (after the first) against shooting over two drive
+     periods from their orbits: as for period 1, p2p and bias within
+     2e-9 rad (1.2e-7 deg), the multipliers within 1e-6. */
+  double w2[3];
+  size_t n2s = against_shooting (c, 2, b5->first + 1, b5->first + b5->count, 1, w2);
+  double w2_p2p = w2[0], w2_bias = w2[1], w2_mu = w2[2];
+  diag ("period 2: %zu stable points: p2p within %.3g deg, bias %.3g deg, multipliers %.3g", n2s,
+        w2_p2p * DEG, w2_bias * DEG, w2_mu);
+  ok (n2s >= 3, "period 2: at least 3 stable points compared (%zu)", n2s);
+  is_double (w2_p2p * DEG, 0, 1.2e-7, "period 2: p2p as shooting's over two periods (deg)");
+  is_double (w2_bias * DEG, 0, 1.2e-7, "period 2: bias as shooting's (deg)");
+  is_double (w2_mu, 0, 1e-6, "period 2: multipliers as shooting's");
+  /* Its period doubling (the cascade's second): where the two-period
+     map's multiplier passes -1, extrapolated linearly from 5e-4 and 1e-3
+     above it (as the PD's above). */
+  const aj_cont_point *pd5 = NULL;
+  for (size_t i = b5->first; i < b5->first + b5->count; i++)
+    if (aj_cont_get (c, i)->event == AJ_EVENT_PD)
+      pd5 = aj_cont_get (c, i);
+  ok (pd5 && pd5->value < pd->value && pd5->value > pd->value - 0.1,
+      "period 2: a PD of its own just below the first (%.10g)", pd5 ? pd5->value : NAN);
+  const aj_cont_point *above5 = pd5 ? before (c, pd5) : NULL;
+  orbit2 s1, s2;
+  double f_pd5 = NAN;
+  if (above5 && !shoot2 (pd5->value + 5e-4, above5->steady.y0, &s1)
+      && !shoot2 (pd5->value + 1e-3, s1.y0, &s2))
+    {
+      double g1 = nearest_of (s1.mu, -1) + 1, g2 = nearest_of (s2.mu, -1) + 1;
+      f_pd5 = pd5->value + 5e-4 - g1 * 5e-4 / (g2 - g1);
+    }
+  diag ("period 2: PD at f = %.10g, shooting's -1 at %.10g", pd5 ? pd5->value : NAN, f_pd5);
+  is_double (f_pd5, pd5 ? pd5->value : NAN, 1e-5,
+             "period 2: its PD where the two-period map's multiplier passes -1");
 
   /* A quarter of the largest step finds the same events (each located to
      1e-11 in arclength: their values agree to far better than 1e-7). */
