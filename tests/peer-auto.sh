@@ -3,10 +3,11 @@
 # problem) is not installed.  Checks that the AUTO problem's right-hand
 # side is the toolkit's (aj-sim's time series to 1e-8 deg); runs the
 # driver; checks the events it finds (one fold, one branch point, the
-# pair of period doublings of the asymmetric orbits) against direct
-# integration of the same right-hand side across each of them; checks
-# AUTO's stable orbits and Floquet multipliers against aj-sweep's shooting;
-# and, once aj-sweep has --continue, its events against AUTO's.
+# pair of period doublings of the asymmetric orbits, and the pair on the
+# period-2 branches born there) against direct integration of the same
+# right-hand side across each of them; checks AUTO's stable orbits and
+# Floquet multipliers against aj-sweep's shooting; and, once aj-sweep has
+# --continue, its events against AUTO's.
 . "$top_srcdir/tests/lib.sh"
 
 AUTO_DIR=${AUTO_DIR:-/usr/lib/auto-07p}
@@ -47,8 +48,9 @@ for set in "1 90" "15 90" "40 90" "15 200"; do
   ok $? "AUTO right-hand side = aj-sim's at f = $1 from theta0 = $2 deg (theta to 1e-8 deg)"
 done
 
-# --- The continuation (about 30 s of CPU).
-python3 "$PEER/run.py" "$TMP/auto" > "$TMP/peer.txt" 2> "$TMP/peer.err"
+# --- The continuation, the period-2 branches from the first period
+# doublings included (about 30 s of CPU).
+python3 "$PEER/run.py" "$TMP/auto" --period-doubled > "$TMP/peer.txt" 2> "$TMP/peer.err"
 ok $? "run.py runs AUTO-07p"
 sed 's/^/# /' "$TMP/peer.txt" | grep -v '^# uz\|^# segment'
 [ -s "$TMP/auto/branches.txt" ]
@@ -60,11 +62,11 @@ count () { lines "$@" | wc -l | tr -d ' '; }
 
 # Events: one fold (of the lower branch), one branch point (of the upper
 # branch, on the symmetric orbit: bias 0), a period doubling on each
-# asymmetric branch at the same f with opposite biases, no torus; in
-# order f_PD < f_BP < f_LP.
-[ "$(count event LP)" = 1 ] && [ "$(count event BP)" = 1 ] && [ "$(count event PD)" = 2 ] \
-  && [ "$(count event NS)" = 0 ] && [ "$(count event)" = 4 ]
-ok $? "events: 1 LP, 1 BP, 2 PD, no NS"
+# asymmetric branch at the same f with opposite biases, and one on each
+# period-2 branch from them, no torus; in order f_PD < f_BP < f_LP.
+[ "$(count event LP)" = 1 ] && [ "$(count event BP)" = 1 ] && [ "$(count event PD)" = 4 ] \
+  && [ "$(count event NS)" = 0 ] && [ "$(count event)" = 6 ]
+ok $? "events: 1 LP, 1 BP, 4 PD, no NS"
 LP=$(lines event LP | awk '{print $3}'); LP_P2P=$(lines event LP | awk '{print $4}')
 BP=$(lines event BP | awk '{print $3}')
 PD=$(lines event PD | awk 'NR == 1 {print $3}')
@@ -78,6 +80,14 @@ lines event PD | awk 'NR == 1 {f = $3; p = $4; b = $5}
   NR == 2 {d = f - $3; q = p - $4; s = b + $5
            exit !(d < 1e-6 && d > -1e-6 && q < 1e-4 && q > -1e-4 && s < 1e-4 && s > -1e-4 && b * $5 < 0)}'
 ok $? "the two period doublings are mirror images (f to 1e-6, p2p and -bias to 1e-4 deg)"
+# the period-2 branches' doublings: on them (NR 3, 4), a mirror pair too,
+# below the first
+PD2=$(lines event PD | awk 'NR == 3 {print $3}')
+lines event PD | awk -v f1="$PD" 'NR == 3 {f = $3; p = $4; b = $5; ok3 = $6 ~ /-pd1$/}
+  NR == 4 {d = f - $3; q = p - $4; s = b + $5
+           exit !(ok3 && $6 ~ /-pd1$/ && d < 1e-6 && d > -1e-6 && q < 1e-4 && q > -1e-4 \
+                  && s < 1e-4 && s > -1e-4 && b * $5 < 0 && f < f1)}'
+ok $? "the period-2 branches' period doublings: a mirror pair below the first ($PD2)"
 awk -v a="$PD" -v b="$BP" -v c="$LP" 'BEGIN {exit !(a < b && b < c && a >= 1 && c <= 40)}'
 ok $? "1 <= f_PD ($PD) < f_BP ($BP) < f_LP ($LP) <= 40"
 
@@ -224,7 +234,19 @@ if "$BIN/aj-sweep" --help 2> /dev/null | grep -q -- '--continue'; then
   ok $? "aj-sweep --continue --fmin 1 --fmax 40 runs"
   compare_events "$TMP/peer.txt" "$TMP/cont.txt" 1e-4
   ok $? "aj-sweep --continue finds AUTO's events (type, f to 1e-4 relative)"
+  # The second period doubling closely: on aj-sweep's period-2 branches
+  # (their comments say period 2T), at AUTO's f to 2e-7.  Measured: 7e-8
+  # apart (AUTO 13.64214978 at NTST 100 and 200 alike, aj-sweep
+  # 13.6421498503, which two-period shooting confirms to 3e-9 in t-cont):
+  # AUTO's location on the doubled orbit, not the toolkit's.
+  awk '/^# branch = / { p2 = /period 2T/ } !/^#/ && NF && p2 && $NF == "PD" { print $1 }' \
+    "$TMP/cont.txt" > "$TMP/pd2"
+  diag "period-2 branches' PD: $(tr '\n' ' ' < "$TMP/pd2")(AUTO $PD2)"
+  [ "$(wc -l < "$TMP/pd2")" = 2 ] && awk -v a="$PD2" '{ d = $1 - a; if (d > 2e-7 || d < -2e-7) bad = 1 }
+    END { exit bad }' "$TMP/pd2"
+  ok $? "the period-2 branches' PD at AUTO's f to 2e-7"
 else
   skip "aj-sweep --continue against AUTO's events" "aj-sweep has no --continue"
+  skip "the period-2 branches' PD against AUTO's" "aj-sweep has no --continue"
 fi
 done_testing

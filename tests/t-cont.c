@@ -371,8 +371,13 @@ main (void)
   is_double (w2_bias * DEG, 0, 1.2e-7, "period 2: bias as shooting's (deg)");
   is_double (w2_mu, 0, 1e-6, "period 2: multipliers as shooting's");
   /* Its period doubling (the cascade's second): where the two-period
-     map's multiplier passes -1, extrapolated linearly from 5e-4 and 1e-3
-     above it (as the PD's above). */
+     map's multiplier passes -1, extrapolated linearly from 2e-5 and 4e-5
+     above it.  The extrapolation's error goes as the product of the two
+     distances: 1.6e-6 from 5e-4 and 1e-3 (measured), so 2.6e-9 from
+     these; the multipliers' (2e-7, above) over the slope of mu in f
+     (about 45: from +1 to -1 between the two PDs) adds 5e-9; 2e-8 holds
+     both.  (AUTO-07p's location, 13.64214978, is 7e-8 below: see
+     peer-auto.sh.) */
   const aj_cont_point *pd5 = NULL;
   for (size_t i = b5->first; i < b5->first + b5->count; i++)
     if (aj_cont_get (c, i)->event == AJ_EVENT_PD)
@@ -382,14 +387,14 @@ main (void)
   const aj_cont_point *above5 = pd5 ? before (c, pd5) : NULL;
   orbit2 s1, s2;
   double f_pd5 = NAN;
-  if (above5 && !shoot2 (pd5->value + 5e-4, above5->steady.y0, &s1)
-      && !shoot2 (pd5->value + 1e-3, s1.y0, &s2))
+  if (above5 && !shoot2 (pd5->value + 2e-5, above5->steady.y0, &s1)
+      && !shoot2 (pd5->value + 4e-5, s1.y0, &s2))
     {
       double g1 = nearest_of (s1.mu, -1) + 1, g2 = nearest_of (s2.mu, -1) + 1;
-      f_pd5 = pd5->value + 5e-4 - g1 * 5e-4 / (g2 - g1);
+      f_pd5 = pd5->value + 2e-5 - g1 * 2e-5 / (g2 - g1);
     }
-  diag ("period 2: PD at f = %.10g, shooting's -1 at %.10g", pd5 ? pd5->value : NAN, f_pd5);
-  is_double (f_pd5, pd5 ? pd5->value : NAN, 1e-5,
+  diag ("period 2: PD at f = %.12g, shooting's -1 at %.12g", pd5 ? pd5->value : NAN, f_pd5);
+  is_double (f_pd5, pd5 ? pd5->value : NAN, 2e-8,
              "period 2: its PD where the two-period map's multiplier passes -1");
 
   /* A quarter of the largest step finds the same events (each located to
