@@ -61,7 +61,8 @@ describe (FILE *out)
           "      --continue       continuation of the harmonic-balance orbit over f\n"
           "      --over NAME:MIN:MAX  over a parameter of aj-map's axes instead, at\n"
           "                       --fmin (its first column is then NAME)\n"
-          "      --branch-switch yes|no  follow the crossing branch at each BP (yes)\n"
+          "      --branch-switch yes|no  follow the crossing branch at each BP and\n"
+          "                       the period-2 branch at each PD (yes)\n"
           "      --max-step DS    largest step along a branch (0.05)\n\n",
           cli.prog);
 }

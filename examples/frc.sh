@@ -2,7 +2,8 @@
 # frc.sh: the data and the plot of frc.gp, the branch diagram of the
 # default joint at activation amplitude a = 1 over f = 1..40: every branch
 # of periodic orbits (aj-sweep --continue; stable solid, unstable dashed,
-# folds, branch points and period doubling marked) and a slow sweep up and
+# folds, branch points and period doubling marked, the period-2 branches
+# from the period doublings in their own colour) and a slow sweep up and
 # down (aj-sweep --sweep up|down, points), whose jumps show the hysteresis
 # the branches explain.
 #   examples/frc.sh [DIR]      writes DIR/*.dat and DIR/frc.png (DIR: .)
@@ -19,6 +20,8 @@ for way in up down; do
   "${bin}aj-sweep" $range --points 400 --sweep $way --accuracy 1e-4 --quiet -o "$dir/sweep-$way.dat" \
     2> "$dir/sweep-$way.log"
 done
+# the period-2 branches' numbers, from their comments
+p2=$(awk '/^# branch = .*period 2T/ { printf " %s", $4 } END { printf " " }' "$dir/frc.dat")
 if command -v gnuplot > /dev/null; then
-  gnuplot -e "dir='$dir'; outfile='$dir/frc.png'" "$here/frc.gp"
+  gnuplot -e "dir='$dir'; outfile='$dir/frc.png'; period2='$p2'" "$here/frc.gp"
 fi

@@ -806,7 +806,9 @@ typedef struct
                                the parameter scaled to 0..1) (0.01, 1e-7, 0.05) */
   size_t max_points;        /* per branch (5000) */
   unsigned max_branches;    /* (64) */
-  int branch_switch;        /* follow the second branch at every BP (1) */
+  int branch_switch;        /* follow the second branch at every BP, and the
+                               period-2 branch at every PD of a period-1
+                               branch (1) */
   double spin_limit;        /* a branch ends where its orbit leaves
                                |theta - theta_rest| <= spin_limit, rad (pi) */
 } aj_cont_options;
@@ -845,7 +847,9 @@ void aj_cont_free (aj_cont *c);
 int aj_cont_seed (aj_cont *c, double value, const aj_harmonic h[], size_t nharm);
 /* Follow every branch: from both ends of the range (harmonic balance from
    the linear solution), from each seed no branch passes through (both
-   ways), and from every BP found (with O->branch_switch), in that order.
+   ways), from every BP found and then every PD of a period-1 branch (with
+   O->branch_switch: the branch of period-2 orbits born there), in that
+   order.
    Points are measured with SO (nharm, phase, reference).  Branches in
    branch order; GSL_EINVAL for bad options, memory's and the model's
    errors pass through (a branch that cannot go on ends; see its end). */

@@ -12,8 +12,13 @@
    and det M - 1 while they are complex (a torus, NS); a sign change is
    located by Brent's method on the arclength.  At a BP the second branch
    leaves along the null vector of [R_x R_u] orthogonal to the tangent
-   (from GSL's SVD).  Branches start at both ends of the range and at
-   every seed orbit no branch passes through. */
+   (from GSL's SVD).  At a PD of a period-1 branch the orbit, written as
+   a series of two drive periods (hb.c's q = 2: its harmonics the even
+   ones), is a branch point of the doubled equations, and the branch of
+   period-2 orbits leaves it the same way, one way (the null vector is in
+   the odd harmonics; the other way is the orbit shifted by a period).
+   Branches start at both ends of the range, at every seed orbit no
+   branch passes through, then at the BPs and PDs. */
 #include <config.h>
 #include <float.h>
 #include <math.h>

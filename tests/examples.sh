@@ -28,8 +28,9 @@ if [ -n "${GNUPLOT:-}" ] && command -v "$GNUPLOT" > /dev/null; then
   ok $? "sweep.png is a non-trivial PNG"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/frc.sh" "$TMP/frc" 2> "$TMP/frc.err"
   ok $(( $? || $(wc -c < "$TMP/frc.err") )) "examples/frc.sh runs without complaint"
-  png "$TMP/frc/frc.png" 20000 && [ "$(grep -c '^# branch = ' "$TMP/frc/frc.dat")" -ge 4 ]
-  ok $? "frc.png is a non-trivial PNG, of four branches or more"
+  png "$TMP/frc/frc.png" 20000 && [ "$(grep -c '^# branch = ' "$TMP/frc/frc.dat")" -ge 6 ] \
+    && [ "$(grep -c '^# branch = .*period 2T' "$TMP/frc/frc.dat")" = 2 ]
+  ok $? "frc.png is a non-trivial PNG, of six branches or more, two of period 2T"
   AJ_BIN="$BIN" sh "$top_srcdir/examples/joints.sh" "$TMP/joints" 2> "$TMP/jt.err"
   ok $(( $? || $(wc -c < "$TMP/jt.err") )) "examples/joints.sh runs without complaint"
   png "$TMP/joints/joints.png" 20000
