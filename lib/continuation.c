@@ -1234,11 +1234,13 @@ switch_from (aj_cont *c, size_t k, const state *bp, int pd, unsigned *branch)
       if (!status)
         status = store (c, o, *branch + 1, AJ_EVENT_NONE);
       free (o);
+      size_t nbr = c->nbr;
       if (!status)
         status = follow (c, s, ++*branch, AJ_BRANCH_FROM_PD, -1);
-      aj_cont_branch *br = &c->br[c->nbr - 1];
-      if (!status || br->first == c->npts - br->count)
+      if (c->nbr > nbr)
         {
+          /* the branch begins at the PD's orbit, stored just before it */
+          aj_cont_branch *br = &c->br[c->nbr - 1];
           br->first--, br->count++;
           br->value = c->pts[br->first].value;
         }
