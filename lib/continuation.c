@@ -1345,6 +1345,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
   c->evals = 0;
   c->keep_w = 0;
   c->period = 1;
+  aj__hb_set_periods (c->hb, 1);   /* (a last run may have ended on period 2) */
   c->log_scale = o->min > 0 && o->max / o->min >= 10;
   c->lo_theta = p->theta_rest - o->spin_limit;
   c->hi_theta = p->theta_rest + o->spin_limit;

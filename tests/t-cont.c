@@ -242,7 +242,7 @@ event_of (const aj_cont *c, aj_event ev, unsigned *count)
 int
 main (void)
 {
-  plan (38);
+  plan (39);
   aj_params_default (&p);
   aj_sim_options_default (&sim);
   sim.rtol = 1e-12, sim.atol = 1e-15;
@@ -416,12 +416,14 @@ main (void)
   /* The small-amplitude limit: one branch, no event, the linear
      prediction.  The nonlinearity changes p2p by O(a) relative (the cubic
      and quadratic terms at the orbit's size): at a = 1e-3 about 1e-4 of it
-     (f = 1: 0.11 % at a = 1, measured); 1e-3 relative holds it. */
+     (f = 1: 0.11 % at a = 1, measured); 1e-3 relative holds it.  On the
+     first run's workspace, which ended on a period-2 branch: the next run's
+     orbits are of one period again. */
   aj_params q = p;
   q.amplitude = 1e-3;
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   int rs = aj_response_setup (r, &q);
-  aj_cont *c3 = aj_cont_alloc (64);
+  aj_cont *c3 = c;
   co = (aj_cont_options) { 0 };
   aj_cont_options_default (&co);
   status = aj_cont_run (c3, &q, &co, &mo);
@@ -441,8 +443,16 @@ main (void)
         worst = fmax (worst, fabs (cp->steady.p2p / rp.p2p - 1));
     }
   is_double (worst, 0, 1e-3, "a = 1e-3: p2p the linear prediction's (relative)");
-  aj_cont_free (c3);
   aj_response_free (r);
+  /* ... and the same run on a new workspace gives the same points. */
+  aj_cont *c4 = aj_cont_alloc (64);
+  int same = aj_cont_run (c4, &q, &co, &mo) == AJ_OK && aj_cont_count (c4) == aj_cont_count (c3);
+  for (size_t i = 0; same && i < aj_cont_count (c3); i++)
+    same = aj_cont_get (c3, i)->value == aj_cont_get (c4, i)->value
+           && aj_cont_get (c3, i)->nharm == aj_cont_get (c4, i)->nharm
+           && aj_cont_get (c3, i)->steady.p2p == aj_cont_get (c4, i)->steady.p2p;
+  ok (same, "a = 1e-3 after a run that ended on period 2: the points of a fresh workspace");
+  aj_cont_free (c4);
 
   /* Errors. */
   co.min = 2, co.max = 1;
