@@ -1277,7 +1277,9 @@ switch_pd (aj_cont *c, size_t k, unsigned *branch)
   if (doubled (c, &c->pds[k], pd) == AJ_OK)
     status = switch_from (c, k, pd, 1, branch);
   free (pd);
-  return status;
+  /* no null vector to leave along, or a size beyond the workspace: no
+     period-2 branch here, the run goes on */
+  return status == AJ_ENOBALANCE || status == GSL_EINVAL ? AJ_OK : status;
 }
 
 /* Follow from a start S in direction DIR (both ways when DIR is 0: the
