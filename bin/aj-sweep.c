@@ -61,7 +61,8 @@ describe (FILE *out)
           "      --continue       continuation of the harmonic-balance orbit over f\n"
           "      --over NAME:MIN:MAX  over a parameter of aj-map's axes instead, at\n"
           "                       --fmin (its first column is then NAME)\n"
-          "      --branch-switch yes|no  follow the crossing branch at each BP (yes)\n"
+          "      --branch-switch yes|no  follow the crossing branch at each BP and\n"
+          "                       the period-2 branch at each PD (yes)\n"
           "      --max-step DS    largest step along a branch (0.05)\n"
           "      --threads N      two branches at a time from 2 threads, or 0 for as\n"
           "                       many as OpenMP offers (OMP_NUM_THREADS, else the\n"
@@ -271,9 +272,13 @@ continuation (aj_point *pt, const aj_params *p, const aj_steady_options *so, dou
       if (b > 0)
         aj_cli_blank_line (&cli);
       const aj_cont_point *first = aj_cont_get (c, br->first);
-      aj_cli_comment (&cli, "branch", "%u from %s, %s %g to %g: %s; %zu points, %zu events",
-                      first->branch, aj_branch_start_names[br->start], over_name, br->value,
-                      br->value_end, aj_branch_end_names[br->end], br->count, br->events);
+      char period[32] = "";
+      if (br->period > 1)
+        snprintf (period, sizeof period, ", period %uT", br->period);
+      aj_cli_comment (&cli, "branch", "%u from %s%s, %s %g to %g: %s; %zu points, %zu events",
+                      first->branch, aj_branch_start_names[br->start], period, over_name,
+                      br->value, br->value_end, aj_branch_end_names[br->end], br->count,
+                      br->events);
       double phase = NAN, lin_phase = NAN;
       for (size_t i = br->first; i < br->first + br->count; i++)
         {

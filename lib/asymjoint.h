@@ -779,7 +779,8 @@ extern const char *const aj_event_names[];        /* "-", "LP", "BP", "PD", "NS"
 
 typedef enum
 {
-  AJ_BRANCH_FROM_MIN, AJ_BRANCH_FROM_MAX, AJ_BRANCH_FROM_SEED, AJ_BRANCH_FROM_BP
+  AJ_BRANCH_FROM_MIN, AJ_BRANCH_FROM_MAX, AJ_BRANCH_FROM_SEED, AJ_BRANCH_FROM_BP,
+  AJ_BRANCH_FROM_PD             /* the period-2 orbits from a period doubling */
 } aj_branch_start;
 typedef enum
 {
@@ -805,7 +806,9 @@ typedef struct
                                the parameter scaled to 0..1) (0.01, 1e-7, 0.05) */
   size_t max_points;        /* per branch (5000) */
   unsigned max_branches;    /* (64) */
-  int branch_switch;        /* follow the second branch at every BP (1) */
+  int branch_switch;        /* follow the second branch at every BP, and the
+                               period-2 branch at every PD of a period-1
+                               branch (1) */
   double spin_limit;        /* a branch ends where its orbit leaves
                                |theta - theta_rest| <= spin_limit, rad (pi) */
   int threads;              /* two branches at a time when 2 or more, or 0
@@ -833,6 +836,8 @@ typedef struct
   size_t first, count;      /* its points, aj_cont_get (first .. first + count - 1) */
   size_t events;
   double value, value_end;  /* the parameter at its first and last points */
+  unsigned period;          /* drive periods in its orbits' period: 1, or 2
+                               on a branch from a period doubling */
 } aj_cont_branch;
 
 typedef struct aj_cont aj_cont;
@@ -845,7 +850,9 @@ void aj_cont_free (aj_cont *c);
 int aj_cont_seed (aj_cont *c, double value, const aj_harmonic h[], size_t nharm);
 /* Follow every branch: from both ends of the range (harmonic balance from
    the linear solution), from each seed no branch passes through (both
-   ways), and from every BP found (with O->branch_switch), in that order.
+   ways), from every BP found and then every PD of a period-1 branch (with
+   O->branch_switch: the branch of period-2 orbits born there), in that
+   order.
    Points are measured with SO (nharm, phase, reference).  Branches in
    branch order; GSL_EINVAL for bad options, memory's and the model's
    errors pass through (a branch that cannot go on ends; see its end). */

@@ -12,8 +12,13 @@
    and det M - 1 while they are complex (a torus, NS); a sign change is
    located by Brent's method on the arclength.  At a BP the second branch
    leaves along the null vector of [R_x R_u] orthogonal to the tangent
-   (from GSL's SVD).  Branches start at both ends of the range and at
-   every seed orbit no branch passes through. */
+   (from GSL's SVD).  At a PD of a period-1 branch the orbit, written as
+   a series of two drive periods (hb.c's q = 2: its harmonics the even
+   ones), is a branch point of the doubled equations, and the branch of
+   period-2 orbits leaves it the same way, one way (the null vector is in
+   the odd harmonics; the other way is the orbit shifted by a period).
+   Branches start at both ends of the range, at every seed orbit no
+   branch passes through, then at the BPs and PDs. */
 #include <config.h>
 #include <float.h>
 #include <math.h>
@@ -46,7 +51,8 @@
 
 const char *const aj_event_names[] = { "-", "LP", "BP", "PD", "NS", NULL };
 const char *const aj_branch_start_names[] = { "the range's low end", "the range's high end",
-                                              "a seed orbit", "a branch point", NULL };
+                                              "a seed orbit", "a branch point",
+                                              "a period doubling", NULL };
 const char *const aj_branch_end_names[] = { "reaches the end of the range",
                                             "leaves the joint's range",
                                             "closes on itself", "joins a known branch point",
@@ -96,11 +102,17 @@ struct aj_cont
   size_t *hs, npts, cap;
   aj_cont_branch *br;
   size_t nbr, brcap;
-  state *bps;                   /* branch points found, and whether followed */
+  state *bps;                   /* branch points found, whether followed, */
   int *bp_done;
-  size_t *bp_row;               /* the event row each was found at (SIZE_MAX: given) */
+  unsigned *bp_period;          /* the period of their branch, */
+  size_t *bp_row;               /* and the event row (SIZE_MAX: given a worker) */
   size_t nbp, bpcap;
-  size_t nbp_given;             /* a worker's: the branch points it was given */
+  state *pds;                   /* period doublings found on period-1 */
+  int *pd_done;                 /* branches, whether followed, */
+  size_t *pd_row;               /* and their event rows */
+  size_t npd, pdcap;
+  unsigned period;              /* drive periods in the current branch's orbit */
+  size_t nbp_given, npd_given;  /* a worker's: the points it was given */
   aj_cont *worker;              /* a second branch's, in parallel (or NULL) */
   seed *seeds;
   size_t nseeds, seedcap;
@@ -160,6 +172,7 @@ clear_points (aj_cont *c)
   c->npts = 0;
   c->nbr = 0;
   c->nbp = 0;
+  c->npd = 0;
 }
 
 void
@@ -184,6 +197,10 @@ aj_cont_free (aj_cont *c)
   free (c->bps);
   free (c->bp_done);
   free (c->bp_row);
+  free (c->bp_period);
+  free (c->pds);
+  free (c->pd_done);
+  free (c->pd_row);
   aj_cont_free (c->worker);
   free (c->seeds);
   free (c);
@@ -285,6 +302,7 @@ residual (aj_cont *c, size_t h, size_t n, const double z[], double u, double r[]
   int status = set_u (c, u);
   if (status)
     return status;
+  aj__hb_set_periods (c->hb, c->period);
   status = aj__hb_eval (c->hb, &c->p, h, n, z, r, jac);
   c->evals += n;
   return status;
@@ -502,6 +520,7 @@ static int
 measure (aj_cont *c, state *s)
 {
   int status = set_u (c, s->z[2 * s->h + 1]);
+  aj__hb_set_periods (c->hb, c->period);
   if (!status)
     status = aj__hb_adopt (c->hb, &c->p, s->h, s->n, s->z);
   unsigned long ev = 0;
@@ -739,14 +758,20 @@ same_point (const double za[], size_t ha, const double zb[], size_t hb, double t
   return fabs (za[2 * ha + 1] - zb[2 * hb + 1]) <= tol;
 }
 
-/* The known branch point S coincides with, or -1. */
+/* The known branch point on a branch of PERIOD that S coincides with, or -1. */
+static long
+known_bp_of (const aj_cont *c, const state *s, unsigned period)
+{
+  for (size_t i = 0; i < c->nbp; i++)
+    if (c->bp_period[i] == period && same_point (c->bps[i].z, c->bps[i].h, s->z, s->h, 1e-5))
+      return (long) i;
+  return -1;
+}
+
 static long
 known_bp (const aj_cont *c, const state *s)
 {
-  for (size_t i = 0; i < c->nbp; i++)
-    if (same_point (c->bps[i].z, c->bps[i].h, s->z, s->h, 1e-5))
-      return (long) i;
-  return -1;
+  return known_bp_of (c, s, c->period);
 }
 
 static int
@@ -762,9 +787,33 @@ add_bp (aj_cont *c, const state *s, int done, size_t row)
   if (r == NULL)
     AJ_FAIL (GSL_ENOMEM);
   c->bp_row = r;
+  unsigned *q = realloc (c->bp_period, c->bpcap * sizeof *q);
+  if (q == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->bp_period = q;
   c->bps[c->nbp] = *s;
   c->bp_row[c->nbp] = row;
+  c->bp_period[c->nbp] = c->period;
   c->bp_done[c->nbp++] = done;
+  return AJ_OK;
+}
+
+static int
+add_pd (aj_cont *c, const state *s, int done, size_t row)
+{
+  if (reserve (&c->pds, &c->pdcap, c->npd + 1, sizeof *c->pds))
+    AJ_FAIL (GSL_ENOMEM);
+  int *d = realloc (c->pd_done, c->pdcap * sizeof *d);
+  if (d == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->pd_done = d;
+  size_t *r = realloc (c->pd_row, c->pdcap * sizeof *r);
+  if (r == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  c->pd_row = r;
+  c->pds[c->npd] = *s;
+  c->pd_row[c->npd] = row;
+  c->pd_done[c->npd++] = done;
   return AJ_OK;
 }
 
@@ -794,9 +843,16 @@ parallel (aj_cont *c, unsigned need)
   w->lo_theta = c->lo_theta, w->hi_theta = c->hi_theta;
   w->evals = 0, w->keep_w = 0, w->coarse = 0;
   for (size_t i = 0; i < c->nbp; i++)
-    if (add_bp (w, &c->bps[i], c->bp_done[i], SIZE_MAX))
+    {
+      w->period = c->bp_period[i];
+      if (add_bp (w, &c->bps[i], c->bp_done[i], SIZE_MAX))
+        return 0;
+    }
+  for (size_t i = 0; i < c->npd; i++)
+    if (add_pd (w, &c->pds[i], c->pd_done[i], SIZE_MAX))
       return 0;
-  w->nbp_given = c->nbp;
+  w->nbp_given = c->nbp, w->npd_given = c->npd;
+  w->period = c->period;
   return 1;
 }
 
@@ -811,12 +867,14 @@ merge (aj_cont *c, aj_cont *w, long from_bp, unsigned *branch)
   long joined = -1;
   for (size_t j = w->nbp_given; j < w->nbp && joined < 0; j++)
     {
-      long k = known_bp (c, &w->bps[j]);
+      long k = known_bp_of (c, &w->bps[j], w->bp_period[j]);
       if (k >= 0 && k != from_bp)
         joined = k, rows = w->bp_row[j] + 1, nbp = j;
     }
   for (size_t i = 0; i < w->nbp_given; i++)
     c->bp_done[i] |= w->bp_done[i];
+  for (size_t i = 0; i < w->npd_given; i++)
+    c->pd_done[i] |= w->pd_done[i];
   if (joined >= 0)
     c->bp_done[joined] = 1;
   if (c->ratio == 0)
@@ -852,9 +910,48 @@ merge (aj_cont *c, aj_cont *w, long from_bp, unsigned *branch)
       c->br[c->nbr++] = br;
       ++*branch;
     }
+  unsigned period = c->period;
   for (size_t j = w->nbp_given; j < nbp && status == AJ_OK; j++)
-    status = add_bp (c, &w->bps[j], w->bp_done[j], w->bp_row[j] + base);
+    {
+      c->period = w->bp_period[j];
+      status = add_bp (c, &w->bps[j], w->bp_done[j], w->bp_row[j] + base);
+    }
+  c->period = period;
+  for (size_t j = w->npd_given; j < w->npd && w->pd_row[j] < rows && status == AJ_OK; j++)
+    status = add_pd (c, &w->pds[j], w->pd_done[j], w->pd_row[j] + base);
   return status;
+}
+
+/* S (a period-1 orbit, its tangent too) as a series of two drive periods
+   into D: harmonic k is the doubled series' 2k, at twice the samples (the
+   same instants a period), the odd harmonics 0.  GSL_EINVAL beyond HMAX. */
+static int
+doubled (const aj_cont *c, const state *s, state *d)
+{
+  size_t h = s->h, m = 2 * h + 1;
+  if (2 * h > c->hmax)
+    AJ_FAIL (GSL_EINVAL);
+  *d = *s;
+  d->h = 2 * h, d->n = 2 * s->n;
+  memset (d->z, 0, sizeof d->z);
+  memset (d->t, 0, sizeof d->t);
+  d->z[0] = s->z[0], d->t[0] = s->t[0];
+  for (size_t k = 1; k <= h; k++)
+    for (int j = 0; j < 2; j++)
+      d->z[4 * k - 1 + j] = s->z[2 * k - 1 + j], d->t[4 * k - 1 + j] = s->t[2 * k - 1 + j];
+  d->z[4 * h + 1] = s->z[m], d->t[4 * h + 1] = s->t[m];
+  return AJ_OK;
+}
+
+/* The size of the odd harmonics of a period-2 series: 0 on an orbit of
+   one period. */
+static double
+odd_part (const state *s)
+{
+  double r = 0;
+  for (size_t k = 1; k <= s->h; k += 2)
+    r = fmax (r, hypot (s->z[2 * k - 1], s->z[2 * k]));
+  return r;
 }
 
 /* A step from A of DS into B: corrected, its tangent. */
@@ -1034,8 +1131,24 @@ store_events (aj_cont *c, const struct event ev[], size_t nev, double end_at, un
       if (status)
         return status;
       br->events++;
+      if (ev[i].test == TEST_PD && c->period == 1 && (status = add_pd (c, &ev[i].s, 0, c->npts - 1)))
+        return status;
       if (ev[i].test != TEST_BP)
         continue;
+      if (c->period == 2 && odd_part (&ev[i].s) <= 1e-5)
+        {
+          /* back on a period-1 orbit: at a period doubling of it (if it is
+             one found, the branch from it is this one) */
+          *joined = 1;
+          for (size_t j = 0; j < c->npd; j++)
+            {
+              state d;
+              if (doubled (c, &c->pds[j], &d) == AJ_OK
+                  && same_point (d.z, d.h, ev[i].s.z, ev[i].s.h, 1e-5))
+                c->pd_done[j] = 1;
+            }
+          return AJ_OK;
+        }
       long k = known_bp (c, &ev[i].s);
       if (k >= 0 && k != from_bp)
         {
@@ -1058,7 +1171,8 @@ follow (aj_cont *c, state *start, unsigned branch, aj_branch_start from, long fr
     AJ_FAIL (GSL_ENOMEM);
   aj_cont_branch *br = &c->br[c->nbr++];
   *br = (aj_cont_branch) { .start = from, .first = c->npts, .end = AJ_BRANCH_POINTS,
-                           .value = value_of (c, start->z[2 * start->h + 1]) };
+                           .value = value_of (c, start->z[2 * start->h + 1]),
+                           .period = c->period };
   state *a = malloc (sizeof *a), *b = malloc (sizeof *b);
   struct event *ev = malloc (NTESTS * sizeof *ev);
   int status = a && b && ev ? AJ_OK : aj__fail (GSL_ENOMEM);
@@ -1251,10 +1365,52 @@ side (aj_cont *c, size_t k, const state *bp, const double dir[], int sgn, unsign
   return status;
 }
 
-/* Both branches leaving the branch point BP along the null vector of
-   [R_x R_u] orthogonal to its tangent. */
+/* The period-2 branch leaving the period doubling's orbit PD (a series
+   of two periods) along DIR, as branch ++*BRANCH, the PD's orbit its
+   first row (measured over two periods), if there is one. */
 static int
-switch_from (aj_cont *c, size_t k, const state *bp, unsigned *branch)
+pd_branch (aj_cont *c, const state *pd, const double dir[], unsigned *branch)
+{
+  size_t w = 2 * pd->h + 2;
+  double eps = fmax (c->o.ds, 10 * c->o.ds_min), zp[ZMAX];
+  for (size_t i = 0; i < w; i++)
+    zp[i] = pd->z[i] + eps * dir[i];
+  state *s = malloc (sizeof *s), *o = malloc (sizeof *o);
+  int status = s && o ? AJ_OK : aj__fail (GSL_ENOMEM);
+  c->keep_w = 0;
+  if (status == AJ_OK)
+    {
+      s->h = pd->h, s->n = pd->n;
+      if (correct (c, s, zp, dir) || tangent (c, s, dir) || measure (c, s) || leaves (c, s)
+          || c->nbr >= c->o.max_branches)
+        goto done;              /* no branch this way */
+      *o = *pd;
+      if ((status = measure (c, o)) || (status = store (c, o, *branch + 1, AJ_EVENT_NONE)))
+        goto done;
+      size_t nbr = c->nbr;
+      status = follow (c, s, ++*branch, AJ_BRANCH_FROM_PD, -1);
+      if (c->nbr > nbr)
+        {
+          /* the branch begins at the PD's orbit, stored just before it */
+          aj_cont_branch *br = &c->br[c->nbr - 1];
+          br->first--, br->count++;
+          br->value = c->pts[br->first].value;
+        }
+    }
+done:
+  free (s);
+  free (o);
+  return status;
+}
+
+/* Both branches leaving the branch point BP along the null vector of
+   [R_x R_u] orthogonal to its tangent; with PD (BP a period doubling's
+   orbit as a series of two periods, c->period 2) the one branch of
+   period-2 orbits, the PD's orbit its first point (the other way along
+   the null vector, in the odd harmonics, is the same orbit shifted by a
+   period). */
+static int
+switch_from (aj_cont *c, size_t k, const state *bp, int pd, unsigned *branch)
 {
   size_t m = 2 * bp->h + 1, w = m + 1;
   int status = augmented (c, bp->h, bp->n, bp->z, bp->t);
@@ -1279,6 +1435,8 @@ switch_from (aj_cont *c, size_t k, const state *bp, unsigned *branch)
     AJ_FAIL (AJ_ENOBALANCE);
   for (size_t i = 0; i < w; i++)
     dir[i] /= len;
+  if (pd)
+    return pd_branch (c, bp, dir, branch);
   aj_cont *wk = parallel (c, 2) ? c->worker : NULL;
   if (wk == NULL)
     {
@@ -1311,9 +1469,64 @@ switch_at (aj_cont *c, size_t k, unsigned *branch)
   if (bp == NULL)
     AJ_FAIL (GSL_ENOMEM);
   *bp = c->bps[k];
-  int status = switch_from (c, k, bp, branch);
+  c->period = c->bp_period[k];
+  int status = switch_from (c, k, bp, 0, branch);
   free (bp);
   return status;
+}
+
+/* The period-2 branch from period doubling K. */
+static int
+switch_pd (aj_cont *c, size_t k, unsigned *branch)
+{
+  state *pd = malloc (sizeof *pd);
+  if (pd == NULL)
+    AJ_FAIL (GSL_ENOMEM);
+  int status = AJ_OK;
+  c->period = 2;
+  if (doubled (c, &c->pds[k], pd) == AJ_OK)
+    status = switch_from (c, k, pd, 1, branch);
+  free (pd);
+  /* no null vector to leave along, or a size beyond the workspace: no
+     period-2 branch here, the run goes on */
+  return status == AJ_ENOBALANCE || status == GSL_EINVAL ? AJ_OK : status;
+}
+
+/* The period-2 branches of period doubling J and of the next one not
+   followed (if any), the second only if the first's did not end on its
+   orbit; with a second thread the second at the same time, on the
+   worker, merged as if followed after the first (or dropped). */
+static int
+switch_pds (aj_cont *c, size_t j, unsigned *branch)
+{
+  size_t j2 = j + 1;
+  while (j2 < c->npd && c->pd_done[j2])
+    j2++;
+  c->pd_done[j] = 1;
+  aj_cont *wk = j2 < c->npd && parallel (c, 2) ? c->worker : NULL;
+  if (wk == NULL)
+    {
+      int status = switch_pd (c, j, branch);
+      if (status || j2 >= c->npd || c->pd_done[j2])
+        return status;
+      c->pd_done[j2] = 1;
+      return switch_pd (c, j2, branch);
+    }
+  wk->pd_done[j] = wk->pd_done[j2] = 1;
+  int s1 = AJ_OK, s2 = AJ_OK;
+  unsigned b2 = 0;
+#pragma omp parallel sections num_threads (2)
+  {
+#pragma omp section
+    s1 = switch_pd (c, j, branch);
+#pragma omp section
+    s2 = switch_pd (wk, j2, &b2);
+  }
+  int status = s1 ? s1 : s2;
+  if (status || c->pd_done[j2])
+    return status;              /* the first branch ended on the second's orbit */
+  c->pd_done[j2] = 1;
+  return merge (c, wk, -1, branch);
 }
 
 /* Follow from a start S in direction DIR (both ways when DIR is 0: the
@@ -1425,6 +1638,8 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
   c->ratio = 0;
   c->evals = 0;
   c->keep_w = 0;
+  c->period = 1;
+  aj__hb_set_periods (c->hb, 1);   /* (a last run may have ended on period 2) */
   c->log_scale = o->min > 0 && o->max / o->min >= 10;
   c->by_freq = strcmp (o->param, "freq") == 0;
   c->lo_theta = p->theta_rest - o->spin_limit;
@@ -1451,13 +1666,24 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
         continue;
       status = follow_start (c, s, 0, AJ_BRANCH_FROM_SEED, &branch);
     }
-  /* Branch switching, until no branch point is left unfollowed. */
-  for (size_t k = 0; o->branch_switch && k < c->nbp && status == AJ_OK; k++)
-    if (!c->bp_done[k])
-      {
-        c->bp_done[k] = 1;
-        status = switch_at (c, k, &branch);
-      }
+  /* Branch switching, until no branch point is left unfollowed; then
+     the period-2 branches at the period doublings of period-1 branches,
+     two at a time (and the branch points found on those). */
+  while (o->branch_switch && status == AJ_OK)
+    {
+      size_t k = 0, j = 0;
+      while (k < c->nbp && c->bp_done[k])
+        k++;
+      while (j < c->npd && c->pd_done[j])
+        j++;
+      if (k < c->nbp)
+        c->bp_done[k] = 1, status = switch_at (c, k, &branch);
+      else if (j < c->npd)
+        status = switch_pds (c, j, &branch);
+      else
+        break;
+    }
+  c->period = 1;
   free (s);
   c->nseeds = 0;
   return status;

@@ -1,5 +1,6 @@
 /* hb.c: the periodic orbit by harmonic balance.  theta(tau), tau = w t +
-   phase, is a truncated Fourier series; the residual J theta'' - T is
+   phase, is a truncated Fourier series (for continuation's period-q
+   orbits, tau = (w t + phase) / q, the drive at q tau); the residual J theta'' - T is
    taken by alternating frequency-time (FFTW, plans made once per
    workspace) with the model's own torque at the samples, and solved by
    Newton with GSL's LU on the analytic Jacobian (the Galerkin projection
@@ -67,6 +68,9 @@ struct aj_hb
   aj_params p;                  /* the model of the drive samples and series */
   size_t h, n;                  /* harmonics and samples of the series */
   size_t n_drive;               /* samples the drive is sampled at (0: none) */
+  unsigned q;                   /* drive periods in the series' period: the series
+                                   is in tau = (w t + phase) / q (1; 2 on a
+                                   branch from a period doubling) */
   int solved;
   unsigned long evals;
   unsigned long budget;         /* evals at most (0: no limit; the automatic trial's) */
@@ -105,6 +109,13 @@ plan_index (size_t n)
   return i;
 }
 
+/* The series' base frequency, rad per unit time: the drive's over q. */
+static inline double
+base_w (const aj_hb *hb)
+{
+  return AJ_TWO_PI * hb->p.freq / (double) hb->q;
+}
+
 aj_hb *
 aj_hb_alloc (size_t hmax)
 {
@@ -114,6 +125,7 @@ aj_hb_alloc (size_t hmax)
   if (hb == NULL)
     return NULL;
   hb->hmax = hmax;
+  hb->q = 1;
   /* room for the aliasing check (twice the samples) at up to 8 per harmonic */
   hb->nmax = samples_for (hmax, MAX_RATIO * 2);
   if (plan_index (hb->nmax) >= MAX_PLANS)
@@ -267,7 +279,7 @@ project (const fftw_complex *g, size_t row, long l, int sine)
 }
 
 /* The drive's clipped activations at the samples, as the model takes them
-   (every drive is a function of sin (tau): the workspace's table). */
+   (every drive is a function of sin (q tau): the workspace's table). */
 static void
 sample_drive (aj_hb *hb)
 {
@@ -277,7 +289,7 @@ sample_drive (aj_hb *hb)
   for (size_t j = 0; j < hb->n; j++)
     {
       double A[2];
-      aj__drive_at_sine (&hb->p, hb->p.amplitude, hb->sine[j * stride], A);
+      aj__drive_at_sine (&hb->p, hb->p.amplitude, hb->sine[j * stride * hb->q % hb->nmax], A);
       hb->u[0][j] = aj__clip (A[0]);
       hb->u[1][j] = aj__clip (A[1]);
     }
@@ -336,7 +348,7 @@ evaluate_known (aj_hb *hb, const double x[], double r[], double *jac, double *tr
 {
   const aj_params *p = &hb->p;
   size_t n = hb->n, h = hb->h, m = 2 * h + 1;
-  double w = AJ_TWO_PI * p->freq, jw2 = p->inertia * w * w;
+  double w = base_w (hb), jw2 = p->inertia * w * w;
   synthesise (hb, x, 0, 1, hb->theta);
   synthesise (hb, x, 1, w, hb->omega);
   for (size_t j = 0; j < n; j++)
@@ -465,7 +477,7 @@ linear_start (aj_hb *hb, double acc, size_t *h0)
     return status;
   set_size (hb, hb->hmax, samples_for (hb->hmax, 4));
   size_t n = hb->n;
-  double w = AJ_TWO_PI * p->freq, b[2] = { lin.b[AJ_FL], lin.b[AJ_EXT] };
+  double w = base_w (hb), b[2] = { lin.b[AJ_FL], lin.b[AJ_EXT] };
   double u0[2] = { aj__clip (p->op_fl), aj__clip (p->op_ext) };
   /* the input's combined torque sum_i b_i (u_i - u_i*), transformed once */
   for (size_t j = 0; j < n; j++)
@@ -550,7 +562,7 @@ newton (aj_hb *hb, const aj_hb_options *o, double acc, double tol, unsigned *ste
      (what the series leaves unbalanced, above its harmonics) as an angle
      through the smallest dynamic stiffness |k - J (n w)^2 + i c n w| of a
      harmonic n > H, k and c the period's mean -dT/dtheta, -dT/domega. */
-  double w = AJ_TWO_PI * hb->p.freq, kbar = -hb->g_theta[0][0], cbar = -hb->g_omega[0][0];
+  double w = base_w (hb), kbar = -hb->g_theta[0][0], cbar = -hb->g_omega[0][0];
   double kdyn = INFINITY;
   for (size_t nn = h + 1; nn <= hb->n / 2; nn++)
     {
@@ -761,10 +773,23 @@ aj_hb_state (const aj_hb *hb, double t, double y[AJ_DIM])
 {
   if (!hb->solved)
     AJ_FAIL (GSL_EINVAL);
-  double w = AJ_TWO_PI * hb->p.freq, d[3];
-  series_at (hb, w * t + hb->p.phase, d);
+  double w = base_w (hb), d[3];
+  series_at (hb, (AJ_TWO_PI * hb->p.freq * t + hb->p.phase) / (double) hb->q, d);
   y[0] = d[0], y[1] = w * d[1];
   return AJ_OK;
+}
+
+/* Harmonics 0..NHARM of the series' harmonics STRIDE n into H[n]. */
+static void
+harmonics (const aj_hb *hb, size_t nharm, size_t stride, aj_harmonic h[])
+{
+  for (size_t k = 0; k <= nharm; k++)
+    {
+      size_t ks = k * stride;
+      double a = ks == 0 ? hb->x[0] : ks <= hb->h ? hb->x[2 * ks - 1] : 0;
+      double b = ks >= 1 && ks <= hb->h ? hb->x[2 * ks] : 0;
+      aj__harmonic_from_complex (gsl_complex_rect (a, -b), (int) k, &h[k]);
+    }
 }
 
 int
@@ -772,12 +797,7 @@ aj_hb_harmonics (const aj_hb *hb, size_t nharm, aj_harmonic h[])
 {
   if (!hb->solved)
     AJ_FAIL (GSL_EINVAL);
-  for (size_t k = 0; k <= nharm; k++)
-    {
-      double a = k == 0 ? hb->x[0] : k <= hb->h ? hb->x[2 * k - 1] : 0;
-      double b = k >= 1 && k <= hb->h ? hb->x[2 * k] : 0;
-      aj__harmonic_from_complex (gsl_complex_rect (a, -b), (int) k, &h[k]);
-    }
+  harmonics (hb, nharm, 1, h);
   return AJ_OK;
 }
 
@@ -870,12 +890,12 @@ synthesise_shifted (aj_hb *hb, size_t k, double delta, double theta[], double dt
 static void
 variational_samples (aj_hb *hb, size_t k, double delta, double a2[], double a3[])
 {
-  double w = AJ_TWO_PI * hb->p.freq;
+  double w = base_w (hb);
   synthesise_shifted (hb, k, delta, a2, a3);
   for (size_t i = 0; i < k; i++)
     {
       double A[2], tau = AJ_TWO_PI * (double) i / (double) k + delta;
-      aj__drive_at_phase (&hb->p, hb->p.amplitude, tau, A);
+      aj__drive_at_phase (&hb->p, hb->p.amplitude, (double) hb->q * tau, A);
       double u[2] = { aj__clip (A[0]), aj__clip (A[1]) };
       aj_torque tq;
       aj_model_torque (&hb->p, a2[i], w * a3[i], u, &tq);
@@ -933,7 +953,7 @@ monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
     return status;
   size_t stride = hb->grid / (2 * k), g = hb->grid;
   const double *a2 = hb->grid_a2, *a3 = hb->grid_a3;
-  double h = 1 / (hb->p.freq * (double) k), cm = h * h / 12;
+  double h = (double) hb->q / (hb->p.freq * (double) k), cm = h * h / 12;   /* q T / k */
   m[0] = 1, m[1] = 0, m[2] = 0, m[3] = 1;
   *logscale = 0;
   for (size_t i = 0; i < k; i++)
@@ -1091,9 +1111,11 @@ aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *o
   out->newton = 0;
   out->shot = 0;
   out->turns = 0;
-  aj_hb_harmonics (hb, so->nharm, out->h);
-  /* The series is in tau = w t + p->phase; harmonics are quoted relative
-     to sin (n (w t + so->phase)). */
+  /* The drive's harmonics n are the series' q n (a period-q orbit's
+     others, its subharmonics, are not among them). */
+  harmonics (hb, so->nharm, hb->q, out->h);
+  /* The series is in tau = (w t + p->phase) / q; harmonics are quoted
+     relative to sin (n (w t + so->phase)). */
   double shift = p->phase - so->phase;
   for (size_t k = 1; k <= so->nharm; k++)
     {
@@ -1162,19 +1184,30 @@ void
 aj__hb_dfreq (aj_hb *hb, const double x[], double dr[])
 {
   size_t n = hb->n, h = hb->h;
-  double w = AJ_TWO_PI * hb->p.freq, jw = hb->p.inertia * w;
+  /* w the series' base frequency, 2 pi f / q: dw/df = 2 pi / q */
+  double w = base_w (hb), jw = hb->p.inertia * w, dwdf = AJ_TWO_PI / (double) hb->q;
   /* dT/dw = T_omega domega/dw = T_omega dtheta/dtau at the samples (the
      last evaluation's), its coefficients into g_omega (scratch here) */
   for (size_t j = 0; j < n; j++)
     hb->accel[j] = hb->d_omega[j] * hb->omega[j] / w;
   analyse (hb, hb->accel, hb->g_omega);
-  dr[0] = -AJ_TWO_PI * hb->g_omega[0][0];
+  dr[0] = -dwdf * hb->g_omega[0][0];
   for (size_t k = 1; k <= h; k++)
     {
       double k2 = (double) (k * k);
-      dr[2 * k - 1] = AJ_TWO_PI * (-2 * jw * k2 * x[2 * k - 1] - 2 * hb->g_omega[k][0]);
-      dr[2 * k] = AJ_TWO_PI * (-2 * jw * k2 * x[2 * k] + 2 * hb->g_omega[k][1]);
+      dr[2 * k - 1] = dwdf * (-2 * jw * k2 * x[2 * k - 1] - 2 * hb->g_omega[k][0]);
+      dr[2 * k] = dwdf * (-2 * jw * k2 * x[2 * k] + 2 * hb->g_omega[k][1]);
     }
+}
+
+void
+aj__hb_set_periods (aj_hb *hb, unsigned q)
+{
+  if (q == hb->q || q < 1)
+    return;
+  hb->q = q;
+  hb->n_drive = 0, hb->grid = 0;
+  hb->solved = 0;
 }
 
 const double *
