@@ -1616,6 +1616,55 @@ follow_ends (aj_cont *c, state *s, unsigned *branch)
   return status;
 }
 
+/* The branches from the seeds no branch found so far passes through
+   (each followed both ways). */
+static int
+follow_seeds (aj_cont *c, state *s, unsigned *branch)
+{
+  int status = AJ_OK;
+  for (size_t i = 0; i < c->nseeds && status == AJ_OK; i++)
+    {
+      const seed *sd = &c->seeds[i];
+      double u = u_of (c, sd->value);
+      if (!(u >= 0 && u <= 1))
+        continue;
+      if (c->ratio == 0)
+        c->ratio = 8;
+      s->h = sd->nharm;
+      s->n = samples (c, s->h);
+      memcpy (s->z, sd->x, (2 * s->h + 1) * sizeof *s->z);
+      s->z[2 * s->h + 1] = u;
+      if (natural (c, s) != AJ_OK || measure (c, s) != AJ_OK || leaves (c, s) || on_branch (c, s))
+        continue;
+      status = follow_start (c, s, 0, AJ_BRANCH_FROM_SEED, branch);
+    }
+  return status;
+}
+
+/* Branch switching, until no branch point is left unfollowed; then
+   the period-2 branches at the period doublings of period-1 branches,
+   two at a time (and the branch points found on those). */
+static int
+switch_all (aj_cont *c, unsigned *branch)
+{
+  int status = AJ_OK;
+  while (status == AJ_OK)
+    {
+      size_t k = 0, j = 0;
+      while (k < c->nbp && c->bp_done[k])
+        k++;
+      while (j < c->npd && c->pd_done[j])
+        j++;
+      if (k < c->nbp)
+        c->bp_done[k] = 1, status = switch_at (c, k, branch);
+      else if (j < c->npd)
+        status = switch_pds (c, j, branch);
+      else
+        break;
+    }
+  return status;
+}
+
 int
 aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
              const aj_steady_options *so)
@@ -1650,39 +1699,10 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
     AJ_FAIL (GSL_ENOMEM);
   /* Both ends, then every seed no branch passes through. */
   status = follow_ends (c, s, &branch);
-  for (size_t i = 0; i < c->nseeds && status == AJ_OK; i++)
-    {
-      const seed *sd = &c->seeds[i];
-      double u = u_of (c, sd->value);
-      if (!(u >= 0 && u <= 1))
-        continue;
-      if (c->ratio == 0)
-        c->ratio = 8;
-      s->h = sd->nharm;
-      s->n = samples (c, s->h);
-      memcpy (s->z, sd->x, (2 * s->h + 1) * sizeof *s->z);
-      s->z[2 * s->h + 1] = u;
-      if (natural (c, s) != AJ_OK || measure (c, s) != AJ_OK || leaves (c, s) || on_branch (c, s))
-        continue;
-      status = follow_start (c, s, 0, AJ_BRANCH_FROM_SEED, &branch);
-    }
-  /* Branch switching, until no branch point is left unfollowed; then
-     the period-2 branches at the period doublings of period-1 branches,
-     two at a time (and the branch points found on those). */
-  while (o->branch_switch && status == AJ_OK)
-    {
-      size_t k = 0, j = 0;
-      while (k < c->nbp && c->bp_done[k])
-        k++;
-      while (j < c->npd && c->pd_done[j])
-        j++;
-      if (k < c->nbp)
-        c->bp_done[k] = 1, status = switch_at (c, k, &branch);
-      else if (j < c->npd)
-        status = switch_pds (c, j, &branch);
-      else
-        break;
-    }
+  if (status == AJ_OK)
+    status = follow_seeds (c, s, &branch);
+  if (status == AJ_OK && o->branch_switch)
+    status = switch_all (c, &branch);
   c->period = 1;
   free (s);
   c->nseeds = 0;
