@@ -39,6 +39,7 @@ describe (FILE *out)
 static double periods = 10, duration = NAN, theta0 = NAN, omega0 = 0;
 static long samples = 100, samples_total = 1000;
 static int steady = 0, periods_given = 0, samples_given = 0, samples_total_given = 0;
+static int duration_given = 0, theta0_given = 0;
 
 static int
 option (int c, const char *arg)
@@ -46,7 +47,10 @@ option (int c, const char *arg)
   switch (c)
     {
     case OPT_PERIODS: periods = aj_cli_positive (&cli, "--periods", arg); periods_given = 1; return 1;
-    case OPT_DURATION: duration = aj_cli_positive (&cli, "--duration", arg); return 1;
+    case OPT_DURATION:
+      duration = aj_cli_positive (&cli, "--duration", arg);
+      duration_given = 1;
+      return 1;
     case OPT_SAMPLES:
       samples = aj_cli_count (&cli, "--samples-per-period", arg, 1, 1000000);
       samples_given = 1;
@@ -55,7 +59,7 @@ option (int c, const char *arg)
       samples_total = aj_cli_count (&cli, "--samples", arg, 1, 100000000);
       samples_total_given = 1;
       return 1;
-    case OPT_THETA0: theta0 = aj_cli_angle (&cli, "--theta0", arg); return 1;
+    case OPT_THETA0: theta0 = aj_cli_angle (&cli, "--theta0", arg); theta0_given = 1; return 1;
     case OPT_OMEGA0: omega0 = aj_cli_angle (&cli, "--omega0", arg); return 1;
     case OPT_STEADY: steady = 1; return 1;
     default: return 0;
@@ -71,7 +75,7 @@ static const struct aj_cli_key result_keys[] = {
    samples, a periodic drive's by periods and samples per period); the
    number of intervals. */
 static double
-time_grid (const aj_params *p, int step, int duration_given)
+time_grid (const aj_params *p, int step)
 {
   if (periods_given && duration_given)
     aj_cli_usage_error (&cli, "--periods and --duration both give the run's length");
@@ -126,74 +130,83 @@ reach_steady (aj_point *pt, const aj_params *p, const double y0[AJ_DIM], unsigne
   return start;
 }
 
-int
-main (int argc, char **argv)
+/* Without --theta0 the run starts at theta*, the operating point; --steady
+   looks for it after --theta0 too (a joint without one fails here). */
+static void
+start_angle (const aj_params *p)
 {
-  /* Everything but the regime thresholds: aj-sim prints no regime. */
-  static const struct option longopts[] = {
-    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_TABLE_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS, AJ_CLI_FREQ_LONGOPTS,
-    AJ_CLI_PHASE_LONGOPTS, AJ_CLI_OPPOINT_LONGOPTS, AJ_CLI_QUIET_LONGOPTS,
-    AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
-    { "periods", required_argument, NULL, OPT_PERIODS },
-    { "duration", required_argument, NULL, OPT_DURATION },
-    { "samples-per-period", required_argument, NULL, OPT_SAMPLES },
-    { "samples", required_argument, NULL, OPT_SAMPLES_TOTAL },
-    { "theta0", required_argument, NULL, OPT_THETA0 },
-    { "omega0", required_argument, NULL, OPT_OMEGA0 },
-    { "steady", no_argument, NULL, OPT_STEADY },
-    { NULL, 0, NULL, 0 }
-  };
-  aj_cli_init (&cli, "aj-sim");
-  cli.simulates = 1;
-  cli.step_drive = 1;
-  cli.keys = result_keys;
-  aj_cli_options (&cli, argc, argv, longopts, option, describe);
-  aj_cli_ready (&cli, argc, argv);
-  aj_params *p = &cli.p;
-  int theta0_given = !isnan (theta0), step = p->drive == AJ_DRIVE_STEP, duration_given = !isnan (duration);
-  double total = time_grid (p, step, duration_given);
+  if (theta0_given && !steady)
+    return;
+  double theta_star;
+  int status = aj_equilibrium_find (p, &theta_star);
+  if (status)
+    aj_cli_die (&cli, status, "finding the operating point");
+  if (!theta0_given)
+    theta0 = theta_star;
+}
 
-
-  double theta_star = NAN;
-  if (isnan (theta0) || steady)
-    {
-      int status = aj_equilibrium_find (p, &theta_star);
-      if (status)
-        aj_cli_die (&cli, status, "finding the operating point");
-      if (isnan (theta0))
-        theta0 = theta_star;
-    }
-  /* With --steady the steady state's pipeline, as aj-sweep's and aj-map's
-     (from the start given here, not the linear orbit), whose simulation
-     then prints; without it a plain simulation (no response, steady-state
-     or harmonic-balance workspaces to set up). */
+/* With --steady the steady state's pipeline, as aj-sweep's and aj-map's
+   (from the start given here, not the linear orbit), whose simulation
+   then prints; without it a plain simulation (no response, steady-state
+   or harmonic-balance workspaces to set up).  The one that prints. */
+static aj_sim *
+open_simulation (const aj_params *p, aj_point **pt, aj_sim **plain)
+{
   aj_steady_options so;
   aj_cli_steady_options (&cli, p, &so);
-  aj_point *pt = steady ? aj_point_alloc (p, &cli.sim, &so) : NULL;
-  aj_sim *plain = steady ? NULL : aj_sim_alloc (p, &cli.sim);
-  aj_sim *sim = steady ? (pt ? aj_point_sim (pt) : NULL) : plain;
+  *pt = steady ? aj_point_alloc (p, &cli.sim, &so) : NULL;
+  *plain = steady ? NULL : aj_sim_alloc (p, &cli.sim);
+  aj_sim *sim = steady ? (*pt ? aj_point_sim (*pt) : NULL) : *plain;
   if (sim == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
-  double y0[AJ_DIM] = { theta0, omega0 }, t0 = 0;
+  return sim;
+}
+
+/* Put SIM at (theta0, omega0) at t = 0 and, with --steady, on to the
+   steady state; the time the printed series starts at. */
+static double
+start_run (aj_sim *sim, aj_point *pt, const aj_params *p, unsigned long *to_steady)
+{
+  double y0[AJ_DIM] = { theta0, omega0 };
   int status = aj_sim_reset (sim, 0, y0);
   if (status)
     aj_cli_die (&cli, status, "starting");
-  unsigned long to_steady = 0;
-  if (steady)
-    t0 = reach_steady (pt, p, y0, &to_steady);
+  return steady ? reach_steady (pt, p, y0, to_steady) : 0;
+}
 
-  size_t n = (size_t) llround (total) + 1;
-  double period = 1 / p->freq, *times = malloc (n * sizeof *times);
-  double *y = malloc (n * AJ_DIM * sizeof *y);
-  if (times == NULL || y == NULL)
+/* The printed samples: N times and their states. */
+typedef struct
+{
+  size_t n;
+  double *t, *y;
+} series;
+
+/* Integrate from T0 over the time grid of TOTAL intervals (a step's over
+   --duration from 0, a periodic drive's over --periods from T0). */
+static series
+integrate (aj_sim *sim, const aj_params *p, int step, double t0, double total)
+{
+  series s;
+  s.n = (size_t) llround (total) + 1;
+  double period = 1 / p->freq;
+  s.t = malloc (s.n * sizeof *s.t);
+  s.y = malloc (s.n * AJ_DIM * sizeof *s.y);
+  if (s.t == NULL || s.y == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
-  for (size_t i = 0; i < n; i++)
-    times[i] = step ? duration * (double) i / (double) samples_total
-                    : t0 + period * (double) i / (double) samples;
-  times[n - 1] = step ? duration : t0 + period * periods;
-  if ((status = aj_sim_sample (sim, times[n - 1], times, n, y)))
+  for (size_t i = 0; i < s.n; i++)
+    s.t[i] = step ? duration * (double) i / (double) samples_total
+                  : t0 + period * (double) i / (double) samples;
+  s.t[s.n - 1] = step ? duration : t0 + period * periods;   /* the end, unrounded */
+  int status = aj_sim_sample (sim, s.t[s.n - 1], s.t, s.n, s.y);
+  if (status)
     aj_cli_die (&cli, status, "integrating");
+  return s;
+}
 
+/* The header: the run's settings, then what the run took (its cost). */
+static void
+write_header (aj_sim *sim, int step, unsigned long to_steady)
+{
   aj_sim_stats stats;
   aj_sim_stats_get (sim, &stats);
   aj_cli_header (&cli);
@@ -218,24 +231,66 @@ main (int argc, char **argv)
   /* With --tau the time and rate in seconds follow, as last columns. */
   aj_cli_columns (&cli, isnan (cli.tau) ? "t theta_deg omega_deg A_fl A_ext"
                                          : "t theta_deg omega_deg A_fl A_ext t_s omega_deg_s");
-  for (size_t i = 0; i < n; i++)
+}
+
+/* A row a sample: the state and the commanded activations at its time. */
+static void
+write_rows (const aj_params *p, const series *s)
+{
+  for (size_t i = 0; i < s->n; i++)
     {
       double A[2];
-      aj_drive_activation (p, times[i], A);
-      aj_cli_field (&cli, times[i]);
-      aj_cli_field (&cli, y[AJ_DIM * i] * DEG);
-      aj_cli_field (&cli, y[AJ_DIM * i + 1] * DEG);
+      aj_drive_activation (p, s->t[i], A);
+      aj_cli_field (&cli, s->t[i]);
+      aj_cli_field (&cli, s->y[AJ_DIM * i] * DEG);
+      aj_cli_field (&cli, s->y[AJ_DIM * i + 1] * DEG);
       aj_cli_field (&cli, A[AJ_FL]);
       aj_cli_field (&cli, A[AJ_EXT]);
       if (!isnan (cli.tau))
         {
-          aj_cli_field (&cli, aj_cli_seconds (&cli, times[i]));
-          aj_cli_field (&cli, aj_cli_hz (&cli, y[AJ_DIM * i + 1] * DEG));
+          aj_cli_field (&cli, aj_cli_seconds (&cli, s->t[i]));
+          aj_cli_field (&cli, aj_cli_hz (&cli, s->y[AJ_DIM * i + 1] * DEG));
         }
       aj_cli_end_row (&cli);
     }
-  free (times);
-  free (y);
+}
+
+int
+main (int argc, char **argv)
+{
+  /* Everything but the regime thresholds: aj-sim prints no regime. */
+  static const struct option longopts[] = {
+    AJ_CLI_OUTPUT_LONGOPTS, AJ_CLI_TABLE_LONGOPTS, AJ_CLI_MODEL_LONGOPTS, AJ_CLI_DRIVE_LONGOPTS, AJ_CLI_FREQ_LONGOPTS,
+    AJ_CLI_PHASE_LONGOPTS, AJ_CLI_OPPOINT_LONGOPTS, AJ_CLI_QUIET_LONGOPTS,
+    AJ_CLI_SIM_LONGOPTS, AJ_CLI_STEADY_LONGOPTS,
+    { "periods", required_argument, NULL, OPT_PERIODS },
+    { "duration", required_argument, NULL, OPT_DURATION },
+    { "samples-per-period", required_argument, NULL, OPT_SAMPLES },
+    { "samples", required_argument, NULL, OPT_SAMPLES_TOTAL },
+    { "theta0", required_argument, NULL, OPT_THETA0 },
+    { "omega0", required_argument, NULL, OPT_OMEGA0 },
+    { "steady", no_argument, NULL, OPT_STEADY },
+    { NULL, 0, NULL, 0 }
+  };
+  aj_cli_init (&cli, "aj-sim");
+  cli.simulates = 1;
+  cli.step_drive = 1;
+  cli.keys = result_keys;
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
+  aj_cli_ready (&cli, argc, argv);
+  aj_params *p = &cli.p;
+  int step = p->drive == AJ_DRIVE_STEP;
+  double total = time_grid (p, step);
+  start_angle (p);
+  aj_point *pt;
+  aj_sim *plain, *sim = open_simulation (p, &pt, &plain);
+  unsigned long to_steady = 0;
+  double t0 = start_run (sim, pt, p, &to_steady);
+  series s = integrate (sim, p, step, t0, total);
+  write_header (sim, step, to_steady);
+  write_rows (p, &s);
+  free (s.t);
+  free (s.y);
   aj_point_free (pt);
   aj_sim_free (plain);
   return aj_cli_finish (&cli);
