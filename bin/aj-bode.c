@@ -49,9 +49,6 @@ compare (const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
-/* The frequency grid: log-spaced, and with an automatic range, points
-   across a lightly damped resonance (at FR, NaN when there is none) so
-   that the peak is resolved. */
 /* The highest frequency below which |D(0)| / |D(j w)| stays within REL of 1
    (D = k - J w^2 + j c w, every input's denominator): |D|^2 / k^2 =
    1 + a W + b W^2 in W = w^2, a = (c^2 - 2 k J) / k^2, b = J^2 / k^2, leaves
@@ -70,6 +67,9 @@ flat_freq (const aj_linear *lin, double rel)
   return sqrt (W) / (2 * PI);
 }
 
+/* The frequency grid: log-spaced, and with an automatic range, points
+   across a lightly damped resonance (at FR, NaN when there is none) so
+   that the peak is resolved. */
 static double *
 frequency_grid (const aj_linear *lin, double fr, double fmin, double fmax, long points,
                 int automatic, size_t *count)
@@ -103,7 +103,7 @@ frequency_grid (const aj_linear *lin, double fr, double fmin, double fmax, long 
 
 static double freq_min = NAN, freq_max = NAN;
 static long points = 200;
-static int points_given = 0;
+static int fmin_given = 0, fmax_given = 0, points_given = 0;
 static int input = INPUT_DRIVE;
 
 static int
@@ -111,8 +111,8 @@ option (int c, const char *arg)
 {
   switch (c)
     {
-    case OPT_FMIN: freq_min = aj_cli_positive (&cli, "--fmin", arg); return 1;
-    case OPT_FMAX: freq_max = aj_cli_positive (&cli, "--fmax", arg); return 1;
+    case OPT_FMIN: freq_min = aj_cli_positive (&cli, "--fmin", arg); fmin_given = 1; return 1;
+    case OPT_FMAX: freq_max = aj_cli_positive (&cli, "--fmax", arg); fmax_given = 1; return 1;
     case OPT_POINTS:
       points = aj_cli_count (&cli, "--points", arg, 1, 10000000);
       points_given = 1;
@@ -126,6 +126,98 @@ option (int c, const char *arg)
 static const struct aj_cli_key result_keys[] = {
   { "theta_star_deg", 0 }, { "p_rigid_deg", 0 }, { NULL, 0 }
 };
+
+/* Linearise the model: its response workspace, the summary in S (the
+   resonance that the default grid resolves). */
+static aj_response *
+linearise (aj_summary *s)
+{
+  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
+  if (r == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  int status = aj_response_summary (r, &cli.p, s);
+  if (status)
+    aj_cli_die (&cli, status, "linearising");
+  aj_cli_kinks_note (&cli, aj_response_linear (r));
+  return r;
+}
+
+/* The range not given from the poles: from where the magnitude is still
+   flat (or a decade below the slowest pole) to a decade above the fastest. */
+static void
+frequency_range (const aj_linear *lin)
+{
+  double p0 = gsl_complex_abs (lin->pole[0]), p1 = gsl_complex_abs (lin->pole[1]);
+  if (!fmin_given)
+    freq_min = fmin (flat_freq (lin, 1e-3), (p0 < p1 ? p0 : p1) / (2 * PI) / 10);
+  if (!fmax_given)
+    freq_max = points == 1 ? freq_min : (p0 > p1 ? p0 : p1) / (2 * PI) * 10;
+  if (freq_min > freq_max)
+    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", freq_min, freq_max);
+}
+
+/* The header: the grid as given, the input, the operating point. */
+static void
+write_header (aj_response *r, const aj_linear *lin)
+{
+  aj_cli_header (&cli);
+  /* The grid as given: without --fmin, --fmax and --points it follows
+     from the poles, which the parameters above fix. */
+  if (fmin_given)
+    aj_cli_comment (&cli, "fmin", "%.17g", freq_min);
+  if (fmax_given)
+    aj_cli_comment (&cli, "fmax", "%.17g", freq_max);
+  if (points_given)               /* without it the default grid (and its resonance points) */
+    aj_cli_comment (&cli, "points", "%ld", points);
+  aj_cli_comment (&cli, "input", "%s", input_names[input]);
+  aj_cli_comment (&cli, "theta_star_deg", "%.17g", lin->theta_star * DEG);
+  aj_cli_comment (&cli, "p_rigid_deg", "%.17g", aj_response_rigid_p2p (r) * DEG);
+  /* With --tau the frequency in hertz follows, as a last column. */
+  aj_cli_columns (&cli, isnan (cli.tau) ? "freq mag mag_db phase_deg rho_db regime lin_p2p_deg"
+                       : "freq mag mag_db phase_deg rho_db regime lin_p2p_deg freq_hz");
+}
+
+/* --input fl|ext: that muscle's H_i at F instead of the drive's response,
+   its phase in (-pi, pi] as the drive's. */
+static void
+input_response (const aj_linear *lin, double f, double *mag, double *phase)
+{
+  gsl_complex h = aj_linear_h (lin, input == INPUT_FL ? AJ_FL : AJ_EXT, f);
+  *mag = gsl_complex_abs (h);
+  *phase = gsl_complex_arg (h);
+  if (*phase <= -PI)
+    *phase += 2 * PI;
+}
+
+/* A row a frequency, the phase unwrapped along the grid. */
+static void
+write_rows (aj_response *r, const aj_linear *lin, const double freq[], size_t n)
+{
+  double previous = 0;
+  for (size_t i = 0; i < n; i++)
+    {
+      aj_response_point pt;
+      int status = aj_response_eval (r, freq[i], 0, NULL, &pt);
+      if (status)
+        aj_cli_die (&cli, status, "evaluating the response");
+      double mag = pt.mag, phase = pt.phase;
+      if (input != INPUT_DRIVE)
+        input_response (lin, freq[i], &mag, &phase);
+      if (i > 0)
+        phase = aj_phase_unwrap (phase, previous);
+      previous = phase;
+      aj_cli_field (&cli, freq[i]);
+      aj_cli_field (&cli, mag);
+      aj_cli_field (&cli, 20 * log10 (mag));
+      aj_cli_field (&cli, phase * DEG);
+      aj_cli_field (&cli, pt.rho_db);
+      aj_cli_field (&cli, pt.regime);
+      aj_cli_field (&cli, pt.p2p * DEG);
+      if (!isnan (cli.tau))
+        aj_cli_field (&cli, aj_cli_hz (&cli, freq[i]));
+      aj_cli_end_row (&cli);
+    }
+}
 
 int
 main (int argc, char **argv)
@@ -144,76 +236,18 @@ main (int argc, char **argv)
   cli.keys = result_keys;
   aj_cli_options (&cli, argc, argv, longopts, option, describe);
   aj_cli_ready (&cli, argc, argv);
-
-  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
-  if (r == NULL)
-    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
   aj_summary summary;
-  int status = aj_response_summary (r, &cli.p, &summary);
-  if (status)
-    aj_cli_die (&cli, status, "linearising");
+  aj_response *r = linearise (&summary);
   const aj_linear *lin = aj_response_linear (r);
-  aj_cli_kinks_note (&cli, lin);
-
-  int given_fmin = !isnan (freq_min), given_fmax = !isnan (freq_max);
-  int automatic = !given_fmin && !given_fmax && !points_given;
-  double p0 = gsl_complex_abs (lin->pole[0]), p1 = gsl_complex_abs (lin->pole[1]);
-  if (isnan (freq_min))
-    freq_min = fmin (flat_freq (lin, 1e-3), (p0 < p1 ? p0 : p1) / (2 * PI) / 10);
-  if (isnan (freq_max))
-    freq_max = points == 1 ? freq_min : (p0 > p1 ? p0 : p1) / (2 * PI) * 10;
-  if (freq_min > freq_max)
-    aj_cli_usage_error (&cli, "--fmin (%g) is above --fmax (%g)", freq_min, freq_max);
-
+  frequency_range (lin);
+  /* Only the default grid adds points across a resonance peak. */
+  int automatic = !fmin_given && !fmax_given && !points_given;
   size_t n;
   double *freq = frequency_grid (lin, summary.resonance_freq, freq_min, freq_max, points, automatic, &n);
   if (freq == NULL)
     aj_cli_die (&cli, GSL_ENOMEM, "allocating");
-
-  aj_cli_header (&cli);
-  /* The grid as given: without --fmin, --fmax and --points it follows
-     from the poles, which the parameters above fix. */
-  if (given_fmin)
-    aj_cli_comment (&cli, "fmin", "%.17g", freq_min);
-  if (given_fmax)
-    aj_cli_comment (&cli, "fmax", "%.17g", freq_max);
-  if (points_given)               /* without it the default grid (and its resonance points) */
-    aj_cli_comment (&cli, "points", "%ld", points);
-  aj_cli_comment (&cli, "input", "%s", input_names[input]);
-  aj_cli_comment (&cli, "theta_star_deg", "%.17g", lin->theta_star * DEG);
-  aj_cli_comment (&cli, "p_rigid_deg", "%.17g", aj_response_rigid_p2p (r) * DEG);
-  /* With --tau the frequency in hertz follows, as a last column. */
-  aj_cli_columns (&cli, isnan (cli.tau) ? "freq mag mag_db phase_deg rho_db regime lin_p2p_deg"
-                       : "freq mag mag_db phase_deg rho_db regime lin_p2p_deg freq_hz");
-  double previous = 0;
-  for (size_t i = 0; i < n; i++)
-    {
-      aj_response_point pt;
-      if ((status = aj_response_eval (r, freq[i], 0, NULL, &pt)))
-        aj_cli_die (&cli, status, "evaluating the response");
-      double mag = pt.mag, phase = pt.phase;
-      if (input != INPUT_DRIVE)
-        {
-          gsl_complex h = aj_linear_h (lin, input == INPUT_FL ? AJ_FL : AJ_EXT, freq[i]);
-          mag = gsl_complex_abs (h);
-          phase = gsl_complex_arg (h);
-          if (phase <= -PI)
-            phase += 2 * PI;
-        }
-      if (i > 0)
-        phase = aj_phase_unwrap (phase, previous);
-      previous = phase;
-      aj_cli_field (&cli, freq[i]);
-      aj_cli_field (&cli, mag);
-      aj_cli_field (&cli, 20 * log10 (mag));
-      aj_cli_field (&cli, phase * DEG);
-      aj_cli_field (&cli, pt.rho_db);
-      aj_cli_field (&cli, pt.regime);
-      aj_cli_field (&cli, pt.p2p * DEG);
-      if (!isnan (cli.tau))
-        aj_cli_field (&cli, aj_cli_hz (&cli, freq[i]));
-      aj_cli_end_row (&cli);
-    }
+  write_header (r, lin);
+  write_rows (r, lin, freq, n);
   free (freq);
   aj_response_free (r);
   return aj_cli_finish (&cli);
