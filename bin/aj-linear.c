@@ -123,6 +123,131 @@ option (int c, const char *arg)
   return 1;
 }
 
+/* --export writes the model in another program's language: no JSON, no CSV. */
+static void
+check_options (void)
+{
+  if (export != EXPORT_NONE && cli.json)
+    aj_cli_usage_error (&cli, "--export writes a script or matrices, not JSON");
+  if (export != EXPORT_NONE && cli.csv)
+    aj_cli_usage_error (&cli, "--export writes a script or matrices, not CSV");
+}
+
+/* Linearise the model at the options' parameters: its summary in S, with
+   the warnings about it. */
+static void
+summarise (aj_summary *s)
+{
+  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
+  if (r == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  int status = aj_response_summary (r, &cli.p, s);
+  if (status)
+    aj_cli_die (&cli, status, "linearising");
+  aj_response_free (r);         /* the summary is a copy */
+  overflow_warning (s);
+  aj_cli_kinks_note (&cli, &s->lin);
+}
+
+/* The step response of LIN; nan keys (and a warning) when it cannot be had. */
+static void
+step_response (const aj_linear *lin, aj_step_info *step)
+{
+  int status = aj_linear_step_info (lin, step);
+  if (status)
+    {
+      /* Out of double range (see overflow_warning): the other keys stand. */
+      step->overshoot = step->peak_time = step->rise_time = step->settling_time = NAN;
+      aj_cli_warn (&cli, "warning: the step response keys are nan (%s)", aj_strerror (status));
+    }
+}
+
+/* The header as the target language's comments ('%' for Octave, '#' for
+   the others), then what the exported model's variables mean. */
+static void
+export_header (const aj_summary *s)
+{
+  char *head = NULL;
+  size_t len = 0;
+  FILE *out = cli.out, *mem = open_memstream (&head, &len);
+  if (mem == NULL)
+    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
+  cli.out = mem;
+  aj_cli_header (&cli);
+  aj_cli_comment (&cli, "export", "%s", export_names[export]);
+  aj_cli_comment (&cli, "theta_star_deg", "%.17g", s->lin.theta_star * DEG);
+  fputs ("# states: x = [theta - theta_star (rad); omega (rad per unit time)]\n"
+         "# inputs: u = [u_fl; u_ext; drive] (activation; the drive's fundamental,\n"
+         "#   per unit amplitude: b_drive)\n# output: y = theta - theta_star (rad)\n", mem);
+  fclose (mem);
+  cli.out = out;
+  for (char *line = head; line && *line; )
+    {
+      char *nl = strchr (line, '\n');
+      size_t n = nl ? (size_t) (nl - line) : strlen (line);
+      fprintf (out, "%s%.*s\n", export == EXPORT_OCTAVE ? "%" : "#", (int) n - 1, line + 1);
+      line += n + (nl != NULL);
+    }
+  free (head);
+}
+
+/* The summary's keys up to the step response's, in key_names' order. */
+static void
+summary_keys (const aj_summary *s)
+{
+  aj_cli_kv (&cli, "theta_star_deg", s->lin.theta_star * DEG);
+  aj_cli_kv (&cli, "k", s->lin.k);
+  aj_cli_kv (&cli, "c", s->lin.c);
+  aj_cli_kv (&cli, "b_fl", s->lin.b[AJ_FL]);
+  aj_cli_kv (&cli, "b_ext", s->lin.b[AJ_EXT]);
+  aj_cli_kv (&cli, "pole1_re", GSL_REAL (s->lin.pole[0]));
+  aj_cli_kv (&cli, "pole1_im", GSL_IMAG (s->lin.pole[0]));
+  aj_cli_kv (&cli, "pole2_re", GSL_REAL (s->lin.pole[1]));
+  aj_cli_kv (&cli, "pole2_im", GSL_IMAG (s->lin.pole[1]));
+  aj_cli_kv (&cli, "wn", s->lin.wn);
+  aj_cli_kv (&cli, "zeta", s->lin.zeta);
+  aj_cli_kv (&cli, "dc_gain", s->dc_gain);
+  aj_cli_kv (&cli, "bandwidth", s->bandwidth);
+  aj_cli_kv (&cli, "resonance_freq", s->resonance_freq);
+  aj_cli_kv (&cli, "resonance_peak", s->resonance_peak);
+  aj_cli_kv (&cli, "p_rigid_deg", s->p_rigid * DEG);
+  aj_cli_kv (&cli, "mag", s->at.mag);
+  aj_cli_kv (&cli, "phase_deg", s->at.phase * DEG);
+  aj_cli_kv (&cli, "lin_p2p_deg", s->at.p2p * DEG);
+  aj_cli_kv (&cli, "rho_db", s->at.rho_db);
+  aj_cli_kv (&cli, "regime", s->at.regime);
+  aj_cli_kv_text (&cli, "regime_name", regime_names[s->at.regime]);
+  aj_cli_kv (&cli, "fn", s->lin.wn / (2 * M_PI));
+  aj_cli_kv (&cli, "mag_deg", s->at.mag * DEG);
+  aj_cli_kv (&cli, "dc_gain_deg", s->dc_gain * DEG);
+  aj_cli_kv (&cli, "resonance_peak_deg", s->resonance_peak * DEG);
+  aj_cli_kv (&cli, "b_drive", s->b_drive);
+}
+
+/* The header, then every key: the summary's, the step response's and
+   with --tau the SI ones. */
+static void
+write_summary (const aj_summary *s, const aj_step_info *step)
+{
+  aj_cli_header (&cli);
+  char names[sizeof key_names + sizeof tau_keys];
+  snprintf (names, sizeof names, "%s%s", key_names, isnan (cli.tau) ? "" : tau_keys);
+  aj_cli_units (&cli, names);
+  aj_cli_columns (&cli, "key value");
+  summary_keys (s);
+  aj_cli_kv (&cli, "overshoot", step->overshoot);
+  aj_cli_kv (&cli, "peak_time", step->peak_time);
+  aj_cli_kv (&cli, "rise_time", step->rise_time);
+  aj_cli_kv (&cli, "settling_time", step->settling_time);
+  if (!isnan (cli.tau))         /* the same, in SI units */
+    {
+      aj_cli_kv (&cli, "freq_hz", aj_cli_hz (&cli, cli.p.freq));
+      aj_cli_kv (&cli, "wn_rad_s", aj_cli_hz (&cli, s->lin.wn));
+      aj_cli_kv (&cli, "bandwidth_hz", aj_cli_hz (&cli, s->bandwidth));
+      aj_cli_kv (&cli, "resonance_hz", aj_cli_hz (&cli, s->resonance_freq));
+    }
+}
+
 int
 main (int argc, char **argv)
 {
@@ -137,102 +262,18 @@ main (int argc, char **argv)
   aj_cli_init (&cli, "aj-linear");
   cli.keys = result_keys;
   aj_cli_options (&cli, argc, argv, longopts, option, describe);
-  if (export != EXPORT_NONE && cli.json)
-    aj_cli_usage_error (&cli, "--export writes a script or matrices, not JSON");
-  if (export != EXPORT_NONE && cli.csv)
-    aj_cli_usage_error (&cli, "--export writes a script or matrices, not CSV");
+  check_options ();
   aj_cli_ready (&cli, argc, argv);
-
-  aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   aj_summary s;
-  if (r == NULL)
-    aj_cli_die (&cli, GSL_ENOMEM, "allocating");
-  int status = aj_response_summary (r, &cli.p, &s);
-  if (status)
-    aj_cli_die (&cli, status, "linearising");
-  overflow_warning (&s);
-  aj_cli_kinks_note (&cli, &s.lin);
+  summarise (&s);
   aj_step_info step;
-  if ((status = aj_linear_step_info (&s.lin, &step)))
-    {
-      /* Out of double range (see overflow_warning): the other keys stand. */
-      step.overshoot = step.peak_time = step.rise_time = step.settling_time = NAN;
-      aj_cli_warn (&cli, "warning: the step response keys are nan (%s)", aj_strerror (status));
-    }
-
+  step_response (&s.lin, &step);
   if (export != EXPORT_NONE)
     {
-      /* The header as the target language's comments. */
-      char *head = NULL;
-      size_t len = 0;
-      FILE *out = cli.out, *mem = open_memstream (&head, &len);
-      if (mem == NULL)
-        aj_cli_die (&cli, GSL_ENOMEM, "allocating");
-      cli.out = mem;
-      aj_cli_header (&cli);
-      aj_cli_comment (&cli, "export", "%s", export_names[export]);
-      aj_cli_comment (&cli, "theta_star_deg", "%.17g", s.lin.theta_star * DEG);
-      fputs ("# states: x = [theta - theta_star (rad); omega (rad per unit time)]\n"
-             "# inputs: u = [u_fl; u_ext; drive] (activation; the drive's fundamental,\n"
-             "#   per unit amplitude: b_drive)\n# output: y = theta - theta_star (rad)\n", mem);
-      fclose (mem);
-      cli.out = out;
-      for (char *line = head; line && *line; )
-        {
-          char *nl = strchr (line, '\n');
-          size_t n = nl ? (size_t) (nl - line) : strlen (line);
-          fprintf (out, "%s%.*s\n", export == EXPORT_OCTAVE ? "%" : "#", (int) n - 1, line + 1);
-          line += n + (nl != NULL);
-        }
-      free (head);
+      export_header (&s);
       export_model (&s, export);
-      aj_response_free (r);
-      return aj_cli_finish (&cli);
     }
-
-  aj_cli_header (&cli);
-  char names[sizeof key_names + sizeof tau_keys];
-  snprintf (names, sizeof names, "%s%s", key_names, isnan (cli.tau) ? "" : tau_keys);
-  aj_cli_units (&cli, names);
-  aj_cli_columns (&cli, "key value");
-  aj_cli_kv (&cli, "theta_star_deg", s.lin.theta_star * DEG);
-  aj_cli_kv (&cli, "k", s.lin.k);
-  aj_cli_kv (&cli, "c", s.lin.c);
-  aj_cli_kv (&cli, "b_fl", s.lin.b[AJ_FL]);
-  aj_cli_kv (&cli, "b_ext", s.lin.b[AJ_EXT]);
-  aj_cli_kv (&cli, "pole1_re", GSL_REAL (s.lin.pole[0]));
-  aj_cli_kv (&cli, "pole1_im", GSL_IMAG (s.lin.pole[0]));
-  aj_cli_kv (&cli, "pole2_re", GSL_REAL (s.lin.pole[1]));
-  aj_cli_kv (&cli, "pole2_im", GSL_IMAG (s.lin.pole[1]));
-  aj_cli_kv (&cli, "wn", s.lin.wn);
-  aj_cli_kv (&cli, "zeta", s.lin.zeta);
-  aj_cli_kv (&cli, "dc_gain", s.dc_gain);
-  aj_cli_kv (&cli, "bandwidth", s.bandwidth);
-  aj_cli_kv (&cli, "resonance_freq", s.resonance_freq);
-  aj_cli_kv (&cli, "resonance_peak", s.resonance_peak);
-  aj_cli_kv (&cli, "p_rigid_deg", s.p_rigid * DEG);
-  aj_cli_kv (&cli, "mag", s.at.mag);
-  aj_cli_kv (&cli, "phase_deg", s.at.phase * DEG);
-  aj_cli_kv (&cli, "lin_p2p_deg", s.at.p2p * DEG);
-  aj_cli_kv (&cli, "rho_db", s.at.rho_db);
-  aj_cli_kv (&cli, "regime", s.at.regime);
-  aj_cli_kv_text (&cli, "regime_name", regime_names[s.at.regime]);
-  aj_cli_kv (&cli, "fn", s.lin.wn / (2 * M_PI));
-  aj_cli_kv (&cli, "mag_deg", s.at.mag * DEG);
-  aj_cli_kv (&cli, "dc_gain_deg", s.dc_gain * DEG);
-  aj_cli_kv (&cli, "resonance_peak_deg", s.resonance_peak * DEG);
-  aj_cli_kv (&cli, "b_drive", s.b_drive);
-  aj_cli_kv (&cli, "overshoot", step.overshoot);
-  aj_cli_kv (&cli, "peak_time", step.peak_time);
-  aj_cli_kv (&cli, "rise_time", step.rise_time);
-  aj_cli_kv (&cli, "settling_time", step.settling_time);
-  if (!isnan (cli.tau))         /* the same, in SI units */
-    {
-      aj_cli_kv (&cli, "freq_hz", aj_cli_hz (&cli, cli.p.freq));
-      aj_cli_kv (&cli, "wn_rad_s", aj_cli_hz (&cli, s.lin.wn));
-      aj_cli_kv (&cli, "bandwidth_hz", aj_cli_hz (&cli, s.bandwidth));
-      aj_cli_kv (&cli, "resonance_hz", aj_cli_hz (&cli, s.resonance_freq));
-    }
-  aj_response_free (r);
+  else
+    write_summary (&s, &step);
   return aj_cli_finish (&cli);
 }
