@@ -87,7 +87,8 @@ describe (FILE *out)
                 "Exit status: 0 ok, 2 usage or bad value.\n");
 }
 
-static char names[32][40], both_names[8][40];
+enum { NF = 32 };              /* joint fields with an option, at most */
+static char names[NF][40], both_names[8][40];
 static size_t nfields;
 static aj_joint j;
 static int opts;
@@ -132,11 +133,11 @@ option (int c, const char *arg)
   return 1;
 }
 
-int
-main (int argc, char **argv)
+/* LONGOPTS: an option a joint field (named after it), one a field of both
+   muscles, then the tool's own and the output's; NF + 16 of room. */
+static void
+make_longopts (struct option longopts[])
 {
-  enum { NF = 32 };
-  struct option longopts[NF + 16];
   size_t n = 0;
   nfields = aj_joint_nfields ();
   for (size_t i = 0; i < nfields && i < NF; i++)
@@ -160,11 +161,13 @@ main (int argc, char **argv)
   longopts[n++] = (struct option) { "help", no_argument, NULL, AJ_OPT_HELP };
   longopts[n++] = (struct option) { "version", no_argument, NULL, AJ_OPT_VERSION };
   longopts[n] = (struct option) { NULL, 0, NULL, 0 };
+}
 
-  aj_joint_default (&j);
-  aj_cli_init (&cli, "aj-dimless");
-  cli.help_complete = 1;
-  aj_cli_options (&cli, argc, argv, longopts, option, describe);
+/* The key-value output, --opts and --params-out are three outputs: one at
+   a time, --params-out's FILE in -o's place.  The joint must be a joint. */
+static void
+check_options (void)
+{
   if (cli.json && (opts || params_out))
     aj_cli_usage_error (&cli, "--json writes the key-value output, not %s",
                         opts ? "--opts" : "--params-out");
@@ -180,44 +183,61 @@ main (int argc, char **argv)
       aj_cli_usage_error (&cli, "--l-min-%s (%g m) must be below --l0-%s (%g m)",
                           m ? "ext" : "fl", j.l_min[m], m ? "ext" : "fl", j.l0[m]);
     }
-  aj_params p = cli.p;
-  int status = aj_joint_dimless (&j, basis, &p);
-  if (status)
-    aj_cli_usage_error (&cli, "this joint's dimensionless groups are out of the model's "
-                        "range (%s)", aj_strerror (status));
-  aj_cli_ready (&cli, argc, argv);
+}
 
-  if (opts)
+/* A group: its key (the key-value lines, the other tools' --params), the
+   other tools' option for it (--opts), its value. */
+typedef struct
+{
+  const char *key, *option;
+  double v;
+} group;
+enum { NGROUPS = 10 };
+
+/* The groups of P (and the joint's time scale), in output order. */
+static void
+groups (const aj_params *p, group g[NGROUPS])
+{
+  const group all[NGROUPS] = {
+    { "eta_fl", "eta-fl", p->eta_fl }, { "eta_ext", "eta-ext", p->eta_ext },
+    { "eta_p", "eta-p", p->eta_p }, { "mu_j", "mu-j", p->mu_j }, { "mu_m", "mu-m", p->mu_m },
+    { "gamma", "gamma", p->gamma }, { "inertia", "inertia", p->inertia },
+    { "lmin_fl", "lmin-fl", p->lmin_fl }, { "lmin_ext", "lmin-ext", p->lmin_ext },
+    { "tau_s", "tau", j.tau }
+  };
+  memcpy (g, all, sizeof all);
+}
+
+/* --opts: the groups as the other tools' options, on one line. */
+static void
+write_opts (const group g[NGROUPS])
+{
+  for (size_t i = 0; i < NGROUPS; i++)
     {
-      const char *opt[] = { "eta-fl", "eta-ext", "eta-p", "mu-j", "mu-m", "gamma",
-                            "inertia", "lmin-fl", "lmin-ext", "tau" };
-      double v[] = { p.eta_fl, p.eta_ext, p.eta_p, p.mu_j, p.mu_m, p.gamma, p.inertia,
-                     p.lmin_fl, p.lmin_ext, j.tau };
-      for (size_t i = 0; i < sizeof v / sizeof *v; i++)
-        {
-          fprintf (cli.out, "%s--%s ", i ? " " : "", opt[i]);
-          aj_fprint_exact (cli.out, v[i]);
-        }
+      fprintf (cli.out, "%s--%s ", i ? " " : "", g[i].option);
+      aj_fprint_exact (cli.out, g[i].v);
+    }
+  fputc ('\n', cli.out);
+}
+
+/* --params-out: the other tools' --params, their keys, no SI inputs. */
+static void
+write_params_file (const group g[NGROUPS])
+{
+  fprintf (cli.out, "# the joint's dimensionless groups, by %s %s\n", cli.prog,
+           aj_version ());
+  for (size_t i = 0; i < NGROUPS; i++)
+    {
+      fprintf (cli.out, "%s = ", g[i].key);
+      aj_fprint_exact (cli.out, g[i].v);
       fputc ('\n', cli.out);
-      return aj_cli_finish (&cli);
     }
-  if (params_out)
-    {
-      /* The other tools' --params: their keys, no SI inputs. */
-      const char *key[] = { "eta_fl", "eta_ext", "eta_p", "mu_j", "mu_m", "gamma",
-                            "inertia", "lmin_fl", "lmin_ext", "tau_s" };
-      double v[] = { p.eta_fl, p.eta_ext, p.eta_p, p.mu_j, p.mu_m, p.gamma, p.inertia,
-                     p.lmin_fl, p.lmin_ext, j.tau };
-      fprintf (cli.out, "# the joint's dimensionless groups, by %s %s\n", cli.prog,
-               aj_version ());
-      for (size_t i = 0; i < sizeof v / sizeof *v; i++)
-        {
-          fprintf (cli.out, "%s = ", key[i]);
-          aj_fprint_exact (cli.out, v[i]);
-          fputc ('\n', cli.out);
-        }
-      return aj_cli_finish (&cli);
-    }
+}
+
+/* The header: every SI input with its unit, and the mu_j basis. */
+static void
+write_header (void)
+{
   fprintf (cli.out, "# %s (%s) %s\n", cli.prog, PACKAGE_NAME, aj_version ());
   for (size_t i = 0; i < nfields; i++)
     {
@@ -232,17 +252,42 @@ main (int argc, char **argv)
                && aj_joint_moment (&j) == rod_moment (&j) ? ", m l^2/3" : "");
     }
   fprintf (cli.out, "# mu_j_basis = %s\n", aj_mu_j_basis_names[basis]);
+}
+
+/* The default output: the header, then a group a line. */
+static void
+write_groups (const group g[NGROUPS])
+{
+  write_header ();
   aj_cli_units (&cli, "eta_fl eta_ext eta_p mu_j mu_m gamma inertia lmin_fl lmin_ext tau_s");
   aj_cli_columns (&cli, "key value");
-  aj_cli_kv (&cli, "eta_fl", p.eta_fl);
-  aj_cli_kv (&cli, "eta_ext", p.eta_ext);
-  aj_cli_kv (&cli, "eta_p", p.eta_p);
-  aj_cli_kv (&cli, "mu_j", p.mu_j);
-  aj_cli_kv (&cli, "mu_m", p.mu_m);
-  aj_cli_kv (&cli, "gamma", p.gamma);
-  aj_cli_kv (&cli, "inertia", p.inertia);
-  aj_cli_kv (&cli, "lmin_fl", p.lmin_fl);
-  aj_cli_kv (&cli, "lmin_ext", p.lmin_ext);
-  aj_cli_kv (&cli, "tau_s", j.tau);
+  for (size_t i = 0; i < NGROUPS; i++)
+    aj_cli_kv (&cli, g[i].key, g[i].v);
+}
+
+int
+main (int argc, char **argv)
+{
+  struct option longopts[NF + 16];
+  make_longopts (longopts);
+  aj_joint_default (&j);
+  aj_cli_init (&cli, "aj-dimless");
+  cli.help_complete = 1;
+  aj_cli_options (&cli, argc, argv, longopts, option, describe);
+  check_options ();
+  aj_params p = cli.p;
+  int status = aj_joint_dimless (&j, basis, &p);
+  if (status)
+    aj_cli_usage_error (&cli, "this joint's dimensionless groups are out of the model's "
+                        "range (%s)", aj_strerror (status));
+  aj_cli_ready (&cli, argc, argv);
+  group g[NGROUPS];
+  groups (&p, g);
+  if (opts)
+    write_opts (g);
+  else if (params_out)
+    write_params_file (g);
+  else
+    write_groups (g);
   return aj_cli_finish (&cli);
 }
