@@ -11,7 +11,7 @@ lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
 	lib/status.c lib/params.c lib/dimensional.c lib/drive.c lib/model.c lib/equilibrium.c \
 	lib/linear.c lib/step.c lib/spectrum.c lib/response.c \
-	lib/sim.h lib/simulate.c lib/steady.c lib/hb.c lib/relax.c lib/window.h lib/window.c lib/point.c lib/continuation.c \
+	lib/sim.h lib/simulate.c lib/rosenbrock.c lib/steady.c lib/hb.c lib/relax.c lib/window.h lib/window.c lib/point.c lib/continuation.c \
 	lib/axis.c lib/map.c
 lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm

@@ -965,10 +965,12 @@ static const struct
   { "max-time", "      --max-time T     give up after T units of time (1e5)\n" },
   { NULL, "Simulation (GSL odeiv2):\n" },
   { "stepper", "      --stepper NAME   auto (default), rk8pd, rkf45, rkck, rk4, rk2, rk4imp,\n"
-    "                       rk2imp, rk1imp, bsimp, msadams, msbdf (implicit ones\n"
-    "                       use the analytic Jacobian); auto: rk8pd, or bsimp\n"
-    "                       when a drive period spans more than 5000 / max|pole|\n"
-    "                       (the joint is stiff for the drive)\n" },
+    "                       rk2imp, rk1imp, bsimp, msadams, msbdf, rodas4 (implicit\n"
+    "                       ones use the analytic Jacobian); auto: rk8pd, or rodas4\n"
+    "                       when a drive period spans more than\n"
+    "                       300 (1e-5/rtol)^(1/4) / max|pole| (the joint is stiff\n"
+    "                       for the drive; bsimp past 5000 / max|pole| below rtol\n"
+    "                       1e-10)\n" },
   { "accuracy", "      --accuracy DEG   accuracy wanted on p2p, degrees (1e-4): sets --rtol\n"
     "                       to DEG/2 in radians (at most 1e-3) and --atol to\n"
     "                       rtol/1000\n" },

@@ -458,7 +458,7 @@ typedef enum
 {
   AJ_STEPPER_RK8PD, AJ_STEPPER_RKF45, AJ_STEPPER_RKCK, AJ_STEPPER_RK4,
   AJ_STEPPER_RK2, AJ_STEPPER_RK4IMP, AJ_STEPPER_RK2IMP, AJ_STEPPER_RK1IMP,
-  AJ_STEPPER_BSIMP, AJ_STEPPER_MSADAMS, AJ_STEPPER_MSBDF,
+  AJ_STEPPER_BSIMP, AJ_STEPPER_MSADAMS, AJ_STEPPER_MSBDF, AJ_STEPPER_RODAS4,
   AJ_STEPPER_AUTO   /* rk8pd, or bsimp for a drive period longer than
                        5000 / max|pole| of the linearisation (stiff) */
 } aj_stepper;

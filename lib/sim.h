@@ -91,4 +91,10 @@ size_t aj__hb_samples_for (size_t h, size_t ratio);
    unless it succeeds (its evaluation count aside). */
 int aj__steady_hb_auto (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out,
                         double lo, double hi);
+/* The Rosenbrock stepper of rosenbrock.c (AJ_STEPPER_RODAS4), and its
+   error control: errors measured as angles, omega's divided by RATE
+   (aj__control_angle_rate; 1 until set). */
+extern const gsl_odeiv2_step_type *const aj__step_rodas4;
+gsl_odeiv2_control *aj__control_angle_new (double atol, double rtol);
+void aj__control_angle_rate (gsl_odeiv2_control *c, double rate);
 #endif

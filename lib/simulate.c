@@ -16,7 +16,7 @@
 #include "sim.h"
 
 const char *const aj_stepper_names[] = { "rk8pd", "rkf45", "rkck", "rk4", "rk2",
-  "rk4imp", "rk2imp", "rk1imp", "bsimp", "msadams", "msbdf", "auto", NULL };
+  "rk4imp", "rk2imp", "rk1imp", "bsimp", "msadams", "msbdf", "rodas4", "auto", NULL };
 
 static const gsl_odeiv2_step_type *
 stepper_type (aj_stepper st)
@@ -34,6 +34,7 @@ stepper_type (aj_stepper st)
     case AJ_STEPPER_BSIMP: return gsl_odeiv2_step_bsimp;
     case AJ_STEPPER_MSADAMS: return gsl_odeiv2_step_msadams;
     case AJ_STEPPER_MSBDF: return gsl_odeiv2_step_msbdf;
+    case AJ_STEPPER_RODAS4: return aj__step_rodas4;
     default: return NULL;
     }
 }
@@ -42,7 +43,8 @@ int
 aj_stepper_is_implicit (aj_stepper st)
 {
   return st == AJ_STEPPER_RK4IMP || st == AJ_STEPPER_RK2IMP || st == AJ_STEPPER_RK1IMP
-         || st == AJ_STEPPER_BSIMP || st == AJ_STEPPER_MSBDF;
+         || st == AJ_STEPPER_BSIMP || st == AJ_STEPPER_MSBDF
+         || st == AJ_STEPPER_RODAS4;
 }
 
 void
@@ -101,6 +103,7 @@ struct aj_sim
   gsl_odeiv2_system var;        /* state + variational equations, 6-D */
   aj_sim_options o;
   double hmax;
+  double rate;                  /* omega's scale in the angle error control */
   double range_lo, range_hi;    /* aj__sim_set_range, in theta - offset */
   /* Phases (rad, in [0, 2 pi)) where an activation crosses 0 or 1: the
      right-hand side has a kink there, so steps end on them. */
@@ -460,9 +463,44 @@ alloc_common (const gsl_odeiv2_system *user, const aj_sim_options *o)
     return NULL;
   s->o = *o;
   s->range_lo = -INFINITY, s->range_hi = INFINITY;
+  s->rate = 1;
   s->user = *user;
   s->sys = (gsl_odeiv2_system) { counted_rhs, counted_jac, AJ_DIM, s };
   return s;
+}
+
+/* Rodas4's driver D takes the angle error control (rosenbrock.c) in place
+   of GSL's standard one; 0 when memory runs out. */
+static int
+angle_control (aj_sim *s, const struct engine *e, gsl_odeiv2_driver *d)
+{
+  if (e->kind != AJ_STEPPER_RODAS4)
+    return 1;
+  gsl_odeiv2_control *c = aj__control_angle_new (s->o.atol, s->o.rtol);
+  if (c == NULL)
+    return 0;
+  gsl_odeiv2_control_free (d->c);
+  d->c = c;
+  aj__control_angle_rate (c, s->rate);
+  return gsl_odeiv2_control_set_driver (c, d) == GSL_SUCCESS;
+}
+
+/* The rate that makes omega an angle for the angle control: the larger of
+   the drive's and the fastest linear rate (1 for another system). */
+static void
+set_rate (aj_sim *s)
+{
+  aj_linear lin;
+  s->rate = 1;
+  if (s->is_model && aj_linear_at (&s->p, &lin) == AJ_OK)
+    s->rate = fmax (AJ_TWO_PI * s->p.freq, aj_linear_fastest (&lin));
+  for (int i = 0; i < 2; i++)
+    {
+      if (s->eng[i].driver)
+        aj__control_angle_rate (s->eng[i].driver->c, s->rate);
+      if (s->eng[i].var_driver)
+        aj__control_angle_rate (s->eng[i].var_driver->c, s->rate);
+    }
 }
 
 static int
@@ -481,15 +519,33 @@ engine_alloc (aj_sim *s, struct engine *e, aj_stepper kind)
   e->aux_type = aux;
   e->aux = gsl_odeiv2_step_alloc (aux, AJ_DIM);
   return e->driver != NULL && e->aux != NULL
-         && gsl_odeiv2_step_set_driver (e->aux, e->driver) == GSL_SUCCESS;
+         && gsl_odeiv2_step_set_driver (e->aux, e->driver) == GSL_SUCCESS
+         && angle_control (s, e, e->driver);
 }
 
 /* The engine for the model's parameters.  Automatic choice: an explicit
    stepper's steps are bound by stability to about 1 / max|pole| however
-   slow the drive, so past AJ_STIFF_CYCLES of the fastest linear rate per
+   slow the drive, so past stiff_cycles () of the fastest linear rate per
    drive period the implicit one, whose steps follow the motion, is
-   cheaper (timed crossover near 4000 at the defaults: README, Performance). */
-#define AJ_STIFF_CYCLES 5000
+   cheaper.  The implicit one is rodas4 down to rtol 1e-10 and bsimp
+   below: rodas4's cost a period grows as rtol^(-1/4) (order 4), bsimp's
+   extrapolation works at the order fit for 1e-16 whatever the tolerance
+   (about 150 evaluations a step), and one period of the slow stiff orbit
+   of aj-map's Fig. 4A workload (mu_m 0.1, eta_eff 1000, f 0.01) costs
+   rodas4 4,400 evaluations and Jacobians at rtol 8.7e-6, 220,000 at
+   1e-10, 730,000 at 1e-12, bsimp 20,000, 317,000 and 528,000.  Against
+   rk8pd, whose cost grows as the cycles, the crossover measured over that
+   map at rtol 8.7e-6 is near 300 cycles (rk8pd 3,100 evaluations a point
+   at 100..316, rodas4 3,000 and 700 Jacobians; at 316..1000 5,300 and
+   3,000), and it grows with rodas4's cost: 300 (1e-5 / rtol)^(1/4), 5300
+   at 1e-10.  bsimp's crossover was timed near 4000 at rtol 1e-10. */
+#define AJ_RODAS_RTOL 1e-10
+static double
+stiff_cycles (const aj_sim *s)
+{
+  return s->eng[1].kind == AJ_STEPPER_RODAS4 ? 300 * pow (1e-5 / s->o.rtol, 0.25) : 5000;
+}
+
 static void
 choose_engine (aj_sim *s)
 {
@@ -497,7 +553,7 @@ choose_engine (aj_sim *s)
   aj_linear lin;
   if (s->o.stepper == AJ_STEPPER_AUTO && s->is_model && s->p.drive != AJ_DRIVE_NONE
       && s->p.drive != AJ_DRIVE_STEP && s->p.amplitude > 0 && s->p.freq > 0 && aj_linear_at (&s->p, &lin) == AJ_OK
-      && aj_linear_fastest (&lin) / s->p.freq > AJ_STIFF_CYCLES)
+      && aj_linear_fastest (&lin) / s->p.freq > stiff_cycles (s))
     s->e = &s->eng[1];
 }
 
@@ -505,7 +561,9 @@ static aj_sim *
 finish_alloc (aj_sim *s)
 {
   int ok = s->o.stepper == AJ_STEPPER_AUTO
-           ? engine_alloc (s, &s->eng[0], AJ_STEPPER_RK8PD) && engine_alloc (s, &s->eng[1], AJ_STEPPER_BSIMP)
+           ? engine_alloc (s, &s->eng[0], AJ_STEPPER_RK8PD)
+               && engine_alloc (s, &s->eng[1], s->o.rtol >= AJ_RODAS_RTOL ? AJ_STEPPER_RODAS4
+                                               : AJ_STEPPER_BSIMP)
            : engine_alloc (s, &s->eng[0], s->o.stepper);
   if (!ok)
     {
@@ -538,6 +596,7 @@ aj_sim_alloc (const aj_params *p, const aj_sim_options *o)
   s->user.params = &s->p;
   s->events = aj__model_has_events (p);
   find_kinks (s);
+  set_rate (s);
   return finish_alloc (s);
 }
 
@@ -581,6 +640,7 @@ aj_sim_set_params (aj_sim *s, const aj_params *p)
   s->hmax = step_cap (s);
   s->events = aj__model_has_events (p);
   find_kinks (s);
+  set_rate (s);
   return AJ_OK;
 }
 
@@ -1031,7 +1091,7 @@ var_engine (aj_sim *s, double period)
       s->var = (gsl_odeiv2_system) { variational_rhs, variational_jac, 6, s };
       s->e->var_driver = gsl_odeiv2_driver_alloc_y_new (&s->var, stepper_type (s->e->kind),
                                                         period / 100, s->o.atol, s->o.rtol);
-      if (s->e->var_driver == NULL)
+      if (s->e->var_driver == NULL || !angle_control (s, s->e, s->e->var_driver))
         AJ_FAIL (GSL_ENOMEM);
     }
   if (s->events && s->e->var_aux == NULL)

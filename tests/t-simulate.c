@@ -48,14 +48,14 @@ osc_jac (double t, const double y[], double *dfdy, double dfdt[], void *params)
   return GSL_SUCCESS;
 }
 
-/* The model under bsimp on a drive slow for the joint (f = 0.01, steps
-   ~ T/50 against the poles' 1/141): its dense output, a cubic in theta from
-   the step-end states, against rk8pd's quintic at rtol 1e-12, over one
-   period sampled 512 times.  The step cap bounds the cubic's error by
-   rtol / 16 of the motion and a step's error is about rtol of it, so
-   4 rtol of the peak-to-peak is the bound. */
+/* The model under an implicit stepper ST on a drive slow for the joint
+   (f = 0.01, steps ~ T/50 against the poles' 1/141): its dense output, a
+   cubic in theta from the step-end states, against rk8pd's quintic at
+   rtol 1e-12, over one period sampled 512 times.  The step cap bounds the
+   cubic's error by rtol / 16 of the motion and a step's error is about
+   rtol of it, so 4 rtol of the peak-to-peak is the bound. */
 static void
-implicit_dense_output (void)
+implicit_dense_output (aj_stepper st)
 {
   enum { N = 512 };
   aj_params p;
@@ -67,7 +67,7 @@ implicit_dense_output (void)
   for (int i = 0; i < N; i++)
     times[i] = 100 + 100.0 * i / N;   /* the second period */
   aj_sim_options_default (&so);
-  so.stepper = AJ_STEPPER_BSIMP, so.rtol = 1e-8, so.atol = 1e-11;
+  so.stepper = st, so.rtol = 1e-8, so.atol = 1e-11;
   aj_sim *s = aj_sim_alloc (&p, &so);
   aj_sim_reset (s, 0, y0);
   int st1 = aj_sim_sample (s, 200, times, N, yb);
@@ -83,14 +83,51 @@ implicit_dense_output (void)
       worst = fmax (worst, fabs (yb[2 * i] - yr[2 * i]));
     }
   ok (st1 == 0 && st2 == 0 && worst < 4e-8 * (hi - lo),
-      "bsimp's dense output at f = 0.01 within 4 rtol of the motion of rk8pd's (%.2g rad, %.2g rtol)",
-      worst, worst / (1e-8 * (hi - lo)));
+      "%s's dense output at f = 0.01 within 4 rtol of the motion of rk8pd's (%.2g rad, %.2g rtol)",
+      aj_stepper_names[st], worst, worst / (1e-8 * (hi - lo)));
+}
+
+/* rodas4 (lib/rosenbrock.c) on a stiff forced oscillator, poles -10.1 and
+   -990 (w0 = 100, zeta = 5), whose steady state is closed form: started on
+   it, the state after 10 time units (16 drive periods, 1e4 fast time
+   constants) against it.  The angle control holds each step to rtol of
+   the state (omega unscaled: rate 1 for a system other than the model),
+   and the L-stable, stiffly accurate method damps what earlier steps
+   left, so the error stays a small multiple of rtol: 10 rtol of the
+   amplitude, at 1e-6 and at 1e-9 (measured 0.008 and 0.004 rtol). */
+static void
+rodas4_closed_form (void)
+{
+  oscillator o = { 100, 5, 2.1, 2 * M_PI * 1.6, 0.3 };
+  gsl_odeiv2_system sys = { osc_rhs, osc_jac, 2, &o };
+  double re = o.w0 * o.w0 - o.w * o.w, im = 2 * o.zeta * o.w0 * o.w;
+  double amp = o.F / hypot (re, im), ph = -atan2 (im, re);
+  const double rtols[] = { 1e-6, 1e-9 };
+  for (int i = 0; i < 2; i++)
+    {
+      aj_sim_options so;
+      aj_sim_stats cost;
+      aj_sim_options_default (&so);
+      so.stepper = AJ_STEPPER_RODAS4, so.rtol = rtols[i], so.atol = rtols[i] * amp;
+      aj_sim *s = aj_sim_alloc_system (&sys, &so);
+      double y0[2] = { amp * sin (o.phi + ph), amp * o.w * cos (o.phi + ph) }, y[2];
+      aj_sim_reset (s, 0, y0);
+      int st = aj_sim_run (s, 10, NULL, NULL);
+      aj_sim_state (s, y);
+      aj_sim_stats_get (s, &cost);
+      double want = amp * sin (o.w * 10 + o.phi + ph), dwant = amp * o.w * cos (o.w * 10 + o.phi + ph);
+      double err = fmax (fabs (y[0] - want), fabs (y[1] - dwant) / o.w0) / amp;
+      ok (st == AJ_OK && err < 10 * rtols[i],
+          "rodas4, stiff forced oscillator at rtol %g: the closed form to %.2g rtol (%lu steps)",
+          rtols[i], err / rtols[i], cost.steps);
+      aj_sim_free (s);
+    }
 }
 
 int
 main (void)
 {
-  plan (26);
+  plan (29);
   aj_sim_options so;
   aj_sim_options_default (&so);
   so.rtol = 1e-12, so.atol = 1e-14;
@@ -220,7 +257,9 @@ main (void)
   ok (aj_name_lookup (aj_stepper_names, "msbdf") == AJ_STEPPER_MSBDF
       && aj_stepper_is_implicit (AJ_STEPPER_RK4IMP) && !aj_stepper_is_implicit (AJ_STEPPER_RK8PD),
       "stepper names and kinds");
-  implicit_dense_output ();
+  implicit_dense_output (AJ_STEPPER_BSIMP);
+  implicit_dense_output (AJ_STEPPER_RODAS4);
+  rodas4_closed_form ();
   aj_steady_ws_free (ws);
   aj_sim_free (NULL);
   aj_steady_ws_free (NULL);

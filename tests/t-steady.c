@@ -72,11 +72,12 @@ steady_at (const aj_params *p, aj_stepper st, double rtol, aj_steady *out, aj_st
 }
 
 /* A drive period much longer than the joint's fastest time scale: the
-   automatic stepper takes bsimp when the period spans more than 5000 /
-   max|pole| (checked against the closed-form |pole| = sqrt(k/J) of an
-   underdamped joint), and its steady state, found in one period, agrees
-   with rk8pd at rtol 1e-12 to the accuracy asked for (1e-3 deg: rtol
-   8.7e-6). */
+   automatic stepper takes an implicit one when the period spans more than
+   300 (1e-5 / rtol)^(1/4) / max|pole| (rodas4, rtol >= 1e-10) or 5000 /
+   max|pole| (bsimp, below), checked against the closed-form |pole| =
+   sqrt(k/J) of an underdamped joint; and its steady state, found in one
+   period, agrees with rk8pd at rtol 1e-12 to the accuracy asked for
+   (1e-3 deg: rtol 8.7e-6). */
 static void
 stiff_for_the_drive (void)
 {
@@ -89,12 +90,20 @@ stiff_for_the_drive (void)
   double rate = sqrt (lin.k / lin.inertia);
   ok (lin.zeta < 1 && fabs (aj_linear_fastest (&lin) - rate) < 1e-12 * rate,
       "fastest rate of the default joint: sqrt(k/J) = %.6g", rate);
-  p.freq = rate / 5000 * 1.01;
-  steady_at (&p, AJ_STEPPER_AUTO, 1e-6, &st, &used);
-  ok (used == AJ_STEPPER_RK8PD, "auto: rk8pd at f = 1.01 max|pole| / 5000");
-  p.freq = rate / 5000 / 1.01;
-  steady_at (&p, AJ_STEPPER_AUTO, 1e-6, &st, &used);
-  ok (used == AJ_STEPPER_BSIMP, "auto: bsimp at f = max|pole| / 5000 / 1.01");
+  const double rtols[] = { 1e-6, 1e-11 };
+  const aj_stepper stiff[] = { AJ_STEPPER_RODAS4, AJ_STEPPER_BSIMP };
+  for (int i = 0; i < 2; i++)
+    {
+      double cycles = rtols[i] >= 1e-10 ? 300 * pow (1e-5 / rtols[i], 0.25) : 5000;
+      p.freq = rate / cycles * 1.01;
+      steady_at (&p, AJ_STEPPER_AUTO, rtols[i], &st, &used);
+      ok (used == AJ_STEPPER_RK8PD, "auto at rtol %g: rk8pd at f = 1.01 max|pole| / %.0f",
+          rtols[i], cycles);
+      p.freq = rate / cycles / 1.01;
+      steady_at (&p, AJ_STEPPER_AUTO, rtols[i], &st, &used);
+      ok (used == stiff[i], "auto at rtol %g: %s at f = max|pole| / %.0f / 1.01", rtols[i],
+          aj_stepper_names[stiff[i]], cycles);
+    }
   const double freqs[] = { 0.01, 0.02 };
   for (int i = 0; i < 2; i++)
     {
@@ -102,8 +111,8 @@ stiff_for_the_drive (void)
       int s1 = steady_at (&p, AJ_STEPPER_RK8PD, 1e-12, &ref, &used);
       int s2 = steady_at (&p, AJ_STEPPER_AUTO, 1e-3 / DEG / 2, &st, &used);
       double d = fabs (st.p2p - ref.p2p) * DEG;
-      ok (s1 == 0 && s2 == 0 && used == AJ_STEPPER_BSIMP && d < 1e-3 && st.periods == 1,
-          "f = %g: auto (bsimp) p2p within 1e-3 deg of rk8pd's (%.2g deg), in %lu period(s)",
+      ok (s1 == 0 && s2 == 0 && used == AJ_STEPPER_RODAS4 && d < 1e-3 && st.periods == 1,
+          "f = %g: auto (rodas4) p2p within 1e-3 deg of rk8pd's (%.2g deg), in %lu period(s)",
           freqs[i], d, st.periods);
       d = fabs (st.h[1].amp - ref.h[1].amp) * DEG;
       ok (d < 1e-3, "f = %g: and amp1 within 1e-3 deg (%.2g)", freqs[i], d);
@@ -117,7 +126,7 @@ main (void)
   enum { NF = sizeof freqs / sizeof freqs[0] };
   aj_sim_options so;
   aj_params p;
-  plan (32);
+  plan (34);
   resp = aj_response_alloc (4096);
   ws = aj_steady_ws_alloc (256);
   aj_sim_options_default (&so);
