@@ -485,15 +485,13 @@ angle_control (aj_sim *s, const struct engine *e, gsl_odeiv2_driver *d)
   return gsl_odeiv2_control_set_driver (c, d) == GSL_SUCCESS;
 }
 
-/* The rate that makes omega an angle for the angle control: the larger of
-   the drive's and the fastest linear rate (1 for another system). */
+/* The rate that makes omega an angle for the angle control, from the
+   model's linearisation LIN (NULL: none): the larger of the drive's and
+   the fastest linear rate (1 for another system). */
 static void
-set_rate (aj_sim *s)
+set_rate (aj_sim *s, const aj_linear *lin)
 {
-  aj_linear lin;
-  s->rate = 1;
-  if (s->is_model && aj_linear_at (&s->p, &lin) == AJ_OK)
-    s->rate = fmax (AJ_TWO_PI * s->p.freq, aj_linear_fastest (&lin));
+  s->rate = lin != NULL ? fmax (AJ_TWO_PI * s->p.freq, aj_linear_fastest (lin)) : 1;
   for (int i = 0; i < 2; i++)
     {
       if (s->eng[i].driver)
@@ -546,15 +544,21 @@ stiff_cycles (const aj_sim *s)
   return s->eng[1].kind == AJ_STEPPER_RODAS4 ? 300 * pow (1e-5 / s->o.rtol, 0.25) : 5000;
 }
 
+/* The engine for the parameters, and the angle control's rate when
+   rodas4 may run (one linearisation for both). */
 static void
 choose_engine (aj_sim *s)
 {
   s->e = &s->eng[0];
+  int rodas = s->eng[0].kind == AJ_STEPPER_RODAS4 || s->eng[1].kind == AJ_STEPPER_RODAS4;
+  int autochoice = s->o.stepper == AJ_STEPPER_AUTO && s->p.drive != AJ_DRIVE_NONE
+                   && s->p.drive != AJ_DRIVE_STEP && s->p.amplitude > 0 && s->p.freq > 0;
   aj_linear lin;
-  if (s->o.stepper == AJ_STEPPER_AUTO && s->is_model && s->p.drive != AJ_DRIVE_NONE
-      && s->p.drive != AJ_DRIVE_STEP && s->p.amplitude > 0 && s->p.freq > 0 && aj_linear_at (&s->p, &lin) == AJ_OK
-      && aj_linear_fastest (&lin) / s->p.freq > stiff_cycles (s))
+  int have = s->is_model && (rodas || autochoice) && aj_linear_at (&s->p, &lin) == AJ_OK;
+  if (have && autochoice && aj_linear_fastest (&lin) / s->p.freq > stiff_cycles (s))
     s->e = &s->eng[1];
+  if (rodas)
+    set_rate (s, have ? &lin : NULL);
 }
 
 static aj_sim *
@@ -596,7 +600,6 @@ aj_sim_alloc (const aj_params *p, const aj_sim_options *o)
   s->user.params = &s->p;
   s->events = aj__model_has_events (p);
   find_kinks (s);
-  set_rate (s);
   return finish_alloc (s);
 }
 
@@ -640,7 +643,6 @@ aj_sim_set_params (aj_sim *s, const aj_params *p)
   s->hmax = step_cap (s);
   s->events = aj__model_has_events (p);
   find_kinks (s);
-  set_rate (s);
   return AJ_OK;
 }
 
