@@ -113,6 +113,8 @@ struct aj_sim
   double t, t_reset, h;
   double y[AJ_DIM], dy[AJ_DIM], ddy[AJ_DIM];   /* y[0] is theta - offset */
   int have_derivs;                             /* dy, ddy are those of y */
+  int jac_kept;                 /* the last Jacobian (counted_jac), at jac_t, jac_x */
+  double jac_t, jac_x[AJ_DIM], jac[AJ_DIM * AJ_DIM], jac_dt[AJ_DIM];
   aj_sim_stats stats;
 };
 
@@ -125,13 +127,27 @@ counted_rhs (double t, const double x[], double f[], void *data)
   return s->user.function (t, y, f, s->user.params);
 }
 
+/* The Jacobian at (t, x), the last one kept: an implicit stepper's step
+   starts with the Jacobian where the dense output took it at the end of
+   the step before (the same t and state, bit for bit), and is given that
+   one rather than a second evaluation. */
 static int
 counted_jac (double t, const double x[], double *dfdy, double dfdt[], void *data)
 {
   aj_sim *s = data;
-  double y[AJ_DIM] = { x[0] + s->offset, x[1] };
-  s->stats.jac_evals++;
-  return s->user.jacobian (t, y, dfdy, dfdt, s->user.params);
+  if (!(s->jac_kept && t == s->jac_t && x[0] == s->jac_x[0] && x[1] == s->jac_x[1]))
+    {
+      double y[AJ_DIM] = { x[0] + s->offset, x[1] };
+      s->stats.jac_evals++;
+      s->jac_kept = 0;
+      int status = s->user.jacobian (t, y, s->jac, s->jac_dt, s->user.params);
+      if (status != GSL_SUCCESS)
+        return status;
+      s->jac_kept = 1, s->jac_t = t, s->jac_x[0] = x[0], s->jac_x[1] = x[1];
+    }
+  memcpy (dfdy, s->jac, sizeof s->jac);
+  memcpy (dfdt, s->jac_dt, sizeof s->jac_dt);
+  return GSL_SUCCESS;
 }
 
 /* y' and y'' = (df/dy) y' + df/dt at (t, y), for the Hermite interpolant;
@@ -639,6 +655,7 @@ aj_sim_set_params (aj_sim *s, const aj_params *p)
     AJ_FAIL (status);
   s->p = *p;
   s->offset = p->theta_rest;
+  s->jac_kept = 0;
   choose_engine (s);
   s->hmax = step_cap (s);
   s->events = aj__model_has_events (p);
@@ -656,6 +673,7 @@ aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM])
     AJ_FAIL (status);
   gsl_odeiv2_step_reset (s->e->aux);
   memset (&s->stats, 0, sizeof s->stats);
+  s->jac_kept = 0;              /* a caller's system may have changed */
   s->t = s->t_reset = t0;
   s->y[0] = y0[0] - s->offset, s->y[1] = y0[1];
   s->h = s->o.h0 > 0 ? s->o.h0 : isfinite (s->hmax) ? s->hmax / 100 : 1e-3;
