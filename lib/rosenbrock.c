@@ -29,6 +29,8 @@ typedef struct
 {
   size_t dim;
   double jac[MAXDIM * MAXDIM], dfdt[MAXDIM], lu[MAXDIM * MAXDIM];
+  double inv[MAXDIM];           /* 1 / the pivots: solve () multiplies */
+  double w2[4];                 /* 2 x 2: W's inverse itself */
   size_t perm[MAXDIM];
 } ros_state;
 
@@ -43,13 +45,29 @@ ros_alloc (size_t dim)
   return st;
 }
 
-/* LU with partial pivoting of W = I - g J into st->lu; GSL_FAILURE when
-   W is singular (the driver then retries a shorter step). */
+/* LU with partial pivoting of W = I - g J into st->lu (2 x 2: its
+   inverse); GSL_FAILURE when W is singular (the driver then retries a
+   shorter step). */
 static int
 factor (ros_state *st, double g)
 {
   size_t n = st->dim;
   double *a = st->lu;
+  if (n == 2)
+    {
+      /* the model's own system: the inverse by its cofactors (W = I - g J
+         has det = (1 - g J00)(1 - g J11) - g^2 J01 J10; for the model
+         J00 = 0, J01 = 1 and J10, J11 < 0 on a stable joint, so det >= 1
+         with no cancellation) */
+      double w00 = 1 - g * st->jac[0], w01 = -g * st->jac[1];
+      double w10 = -g * st->jac[2], w11 = 1 - g * st->jac[3];
+      double det = w00 * w11 - w01 * w10;
+      if (!(det != 0 && isfinite (det)))
+        return GSL_FAILURE;
+      double r = 1 / det;
+      st->w2[0] = w11 * r, st->w2[1] = -w01 * r, st->w2[2] = -w10 * r, st->w2[3] = w00 * r;
+      return GSL_SUCCESS;
+    }
   for (size_t i = 0; i < n; i++)
     for (size_t j = 0; j < n; j++)
       a[i * n + j] = (i == j) - g * st->jac[i * n + j];
@@ -62,6 +80,7 @@ factor (ros_state *st, double g)
       st->perm[k] = p;
       if (!(a[p * n + k] != 0 && isfinite (a[p * n + k])))
         return GSL_FAILURE;
+      st->inv[k] = 1 / a[p * n + k];
       if (p != k)
         for (size_t j = 0; j < n; j++)
           {
@@ -70,7 +89,7 @@ factor (ros_state *st, double g)
           }
       for (size_t i = k + 1; i < n; i++)
         {
-          double m = a[i * n + k] /= a[k * n + k];
+          double m = a[i * n + k] *= st->inv[k];
           for (size_t j = k + 1; j < n; j++)
             a[i * n + j] -= m * a[k * n + j];
         }
@@ -84,6 +103,13 @@ solve (const ros_state *st, double x[])
 {
   size_t n = st->dim;
   const double *a = st->lu;
+  if (n == 2)
+    {
+      double x0 = x[0], x1 = x[1];
+      x[0] = st->w2[0] * x0 + st->w2[1] * x1;
+      x[1] = st->w2[2] * x0 + st->w2[3] * x1;
+      return;
+    }
   for (size_t k = 0; k < n; k++)
     {
       size_t p = st->perm[k];
@@ -96,7 +122,7 @@ solve (const ros_state *st, double x[])
     {
       for (size_t j = k + 1; j < n; j++)
         x[k] -= a[k * n + j] * x[j];
-      x[k] /= a[k * n + k];
+      x[k] *= st->inv[k];
     }
 }
 
@@ -154,7 +180,7 @@ ros_apply (void *vstate, size_t dim, double t, double h, double y[], double yerr
   if (status != GSL_SUCCESS)
     return status;
   /* (I / (h gamma) - J) = (I - h gamma J) / (h gamma) */
-  double g = h * tb->gamma[0];
+  double g = h * tb->gamma[0], hinv = 1 / h;
   if ((status = factor (st, g)) != GSL_SUCCESS)
     return status;
   for (int i = 0; i < tb->stages; i++)
@@ -174,7 +200,7 @@ ros_apply (void *vstate, size_t dim, double t, double h, double y[], double yerr
         {
           double r = f[n] + h * tb->gamma[i] * st->dfdt[n];
           for (int j = 0; j < i; j++)
-            r += tb->c[i][j] / h * k[j][n];
+            r += tb->c[i][j] * hinv * k[j][n];
           k[i][n] = g * r;
         }
       solve (st, k[i]);

@@ -94,7 +94,7 @@ implicit_dense_output (aj_stepper st)
    the state (omega unscaled: rate 1 for a system other than the model),
    and the L-stable, stiffly accurate method damps what earlier steps
    left, so the error stays a small multiple of rtol: 10 rtol of the
-   amplitude, at 1e-6 and at 1e-9 (measured 0.008 and 0.004 rtol). */
+   amplitude, at 1e-6 and at 1e-9 (measured 0.011 and 0.0024 rtol). */
 static void
 rodas4_closed_form (void)
 {
