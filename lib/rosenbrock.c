@@ -8,11 +8,12 @@
    150 evaluations a step), rk4imp and msbdf iterate Newton.  Rodas4's
    order is reduced on stiff components (its omega error on a
    quasi-static orbit is about h^2 omega''), so the error control below
-   measures omega as the angle it moves theta by.  Measured on one period
-   of a slow stiff orbit (mu_m 0.1, eta_eff 1000, f 0.01, rtol 8.7e-6):
-   520 steps, 3,500 evaluations and 900 Jacobians, against bsimp's 113
-   steps and 20,000 evaluations; Rodas3 (order 3) took 1,255 steps there,
-   Shampine and Reichelt's ode23s (order 2, not stiffly accurate) 24,000. */
+   measures omega as the angle it moves theta by.  Measured on a slow
+   stiff orbit's steady state (mu_m 0.1, eta_eff 1000, f 0.01, rtol
+   8.7e-6: settling and one period): 520 steps, 3,500 evaluations and 550
+   Jacobians, against bsimp's 113 steps and 20,000 evaluations; Rodas3
+   (order 3) took 1,255 steps there, Shampine and Reichelt's ode23s
+   (order 2, not stiffly accurate) 26,000. */
 #include <config.h>
 #include <float.h>
 #include <math.h>
