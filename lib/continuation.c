@@ -22,7 +22,6 @@
 #include <config.h>
 #include <float.h>
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_complex_math.h>
@@ -104,12 +103,10 @@ struct aj_cont
   size_t nbr, brcap;
   state *bps;                   /* branch points found, whether followed, */
   int *bp_done;
-  unsigned *bp_period;          /* the period of their branch, */
-  size_t *bp_row;               /* and the event row (SIZE_MAX: given a worker) */
+  unsigned *bp_period;          /* and the period of their branch */
   size_t nbp, bpcap;
   state *pds;                   /* period doublings found on period-1 */
-  int *pd_done;                 /* branches, whether followed, */
-  size_t *pd_row;               /* and their event rows */
+  int *pd_done;                 /* branches, and whether followed */
   size_t npd, pdcap;
   unsigned period;              /* drive periods in the current branch's orbit */
   size_t nbp_given, npd_given;  /* a worker's: the points it was given */
@@ -196,11 +193,9 @@ aj_cont_free (aj_cont *c)
   free (c->br);
   free (c->bps);
   free (c->bp_done);
-  free (c->bp_row);
   free (c->bp_period);
   free (c->pds);
   free (c->pd_done);
-  free (c->pd_row);
   aj_cont_free (c->worker);
   free (c->seeds);
   free (c);
@@ -775,7 +770,7 @@ known_bp (const aj_cont *c, const state *s)
 }
 
 static int
-add_bp (aj_cont *c, const state *s, int done, size_t row)
+add_bp (aj_cont *c, const state *s, int done)
 {
   if (reserve (&c->bps, &c->bpcap, c->nbp + 1, sizeof *c->bps))
     AJ_FAIL (GSL_ENOMEM);
@@ -783,23 +778,18 @@ add_bp (aj_cont *c, const state *s, int done, size_t row)
   if (d == NULL)
     AJ_FAIL (GSL_ENOMEM);
   c->bp_done = d;
-  size_t *r = realloc (c->bp_row, c->bpcap * sizeof *r);
-  if (r == NULL)
-    AJ_FAIL (GSL_ENOMEM);
-  c->bp_row = r;
   unsigned *q = realloc (c->bp_period, c->bpcap * sizeof *q);
   if (q == NULL)
     AJ_FAIL (GSL_ENOMEM);
   c->bp_period = q;
   c->bps[c->nbp] = *s;
-  c->bp_row[c->nbp] = row;
   c->bp_period[c->nbp] = c->period;
   c->bp_done[c->nbp++] = done;
   return AJ_OK;
 }
 
 static int
-add_pd (aj_cont *c, const state *s, int done, size_t row)
+add_pd (aj_cont *c, const state *s, int done)
 {
   if (reserve (&c->pds, &c->pdcap, c->npd + 1, sizeof *c->pds))
     AJ_FAIL (GSL_ENOMEM);
@@ -807,12 +797,7 @@ add_pd (aj_cont *c, const state *s, int done, size_t row)
   if (d == NULL)
     AJ_FAIL (GSL_ENOMEM);
   c->pd_done = d;
-  size_t *r = realloc (c->pd_row, c->pdcap * sizeof *r);
-  if (r == NULL)
-    AJ_FAIL (GSL_ENOMEM);
-  c->pd_row = r;
   c->pds[c->npd] = *s;
-  c->pd_row[c->npd] = row;
   c->pd_done[c->npd++] = done;
   return AJ_OK;
 }
@@ -845,11 +830,11 @@ parallel (aj_cont *c, unsigned need)
   for (size_t i = 0; i < c->nbp; i++)
     {
       w->period = c->bp_period[i];
-      if (add_bp (w, &c->bps[i], c->bp_done[i], SIZE_MAX))
+      if (add_bp (w, &c->bps[i], c->bp_done[i]))
         return 0;
     }
   for (size_t i = 0; i < c->npd; i++)
-    if (add_pd (w, &c->pds[i], c->pd_done[i], SIZE_MAX))
+    if (add_pd (w, &c->pds[i], c->pd_done[i]))
       return 0;
   w->nbp_given = c->nbp, w->npd_given = c->npd;
   w->period = c->period;
@@ -857,30 +842,34 @@ parallel (aj_cont *c, unsigned need)
 }
 
 /* The worker's branches appended to C's as if C had followed them after
-   its own: numbered after *BRANCH, their branch points after C's, and
-   ended at the first branch point C found meanwhile (other than FROM_BP,
-   where they start), as C's following would have ended them there. */
+   its own: numbered after *BRANCH, their branch points and period
+   doublings after C's.  Unless they meet a branch point C found meanwhile
+   (of their period, other than FROM_BP, where they start): following
+   them after C's would have ended them there, and the flags they set and
+   the evaluations they spent beyond it would differ, so nothing is merged
+   and *REDO says to follow them on C instead (rare: two sides or two
+   period-2 branches meeting at a new branch point). */
 static int
-merge (aj_cont *c, aj_cont *w, long from_bp, unsigned *branch)
+merge (aj_cont *c, aj_cont *w, long from_bp, unsigned *branch, int *redo)
 {
-  size_t rows = w->npts, nbp = w->nbp;
-  long joined = -1;
-  for (size_t j = w->nbp_given; j < w->nbp && joined < 0; j++)
+  *redo = 0;
+  for (size_t j = w->nbp_given; j < w->nbp; j++)
     {
       long k = known_bp_of (c, &w->bps[j], w->bp_period[j]);
       if (k >= 0 && k != from_bp)
-        joined = k, rows = w->bp_row[j] + 1, nbp = j;
+        {
+          *redo = 1;
+          return AJ_OK;
+        }
     }
   for (size_t i = 0; i < w->nbp_given; i++)
     c->bp_done[i] |= w->bp_done[i];
   for (size_t i = 0; i < w->npd_given; i++)
     c->pd_done[i] |= w->pd_done[i];
-  if (joined >= 0)
-    c->bp_done[joined] = 1;
   if (c->ratio == 0)
     c->ratio = w->ratio;
   c->evals += w->evals;
-  size_t base = c->npts;
+  size_t base = c->npts, rows = w->npts;
   int status = rows > 0 ? reserve_points (c, base + rows) : AJ_OK;
   if (status)
     return status;
@@ -892,33 +881,24 @@ merge (aj_cont *c, aj_cont *w, long from_bp, unsigned *branch)
       c->hs[base + i] = w->hs[i];
     }
   c->npts = base + rows;
-  for (size_t b = 0; b < w->nbr && w->br[b].first < rows; b++)
+  for (size_t b = 0; b < w->nbr; b++)
     {
       if (reserve (&c->br, &c->brcap, c->nbr + 1, sizeof *c->br))
         AJ_FAIL (GSL_ENOMEM);
       aj_cont_branch br = w->br[b];
-      if (br.first + br.count > rows)
-        {
-          br.count = rows - br.first;
-          br.end = AJ_BRANCH_JOINS;
-          br.events = 0;
-          for (size_t i = br.first; i < rows; i++)
-            br.events += w->pts[i].event != AJ_EVENT_NONE;
-          br.value_end = w->pts[rows - 1].value;
-        }
       br.first += base;
       c->br[c->nbr++] = br;
       ++*branch;
     }
   unsigned period = c->period;
-  for (size_t j = w->nbp_given; j < nbp && status == AJ_OK; j++)
+  for (size_t j = w->nbp_given; j < w->nbp && status == AJ_OK; j++)
     {
       c->period = w->bp_period[j];
-      status = add_bp (c, &w->bps[j], w->bp_done[j], w->bp_row[j] + base);
+      status = add_bp (c, &w->bps[j], w->bp_done[j]);
     }
   c->period = period;
-  for (size_t j = w->npd_given; j < w->npd && w->pd_row[j] < rows && status == AJ_OK; j++)
-    status = add_pd (c, &w->pds[j], w->pd_done[j], w->pd_row[j] + base);
+  for (size_t j = w->npd_given; j < w->npd && status == AJ_OK; j++)
+    status = add_pd (c, &w->pds[j], w->pd_done[j]);
   return status;
 }
 
@@ -1131,7 +1111,7 @@ store_events (aj_cont *c, const struct event ev[], size_t nev, double end_at, un
       if (status)
         return status;
       br->events++;
-      if (ev[i].test == TEST_PD && c->period == 1 && (status = add_pd (c, &ev[i].s, 0, c->npts - 1)))
+      if (ev[i].test == TEST_PD && c->period == 1 && (status = add_pd (c, &ev[i].s, 0)))
         return status;
       if (ev[i].test != TEST_BP)
         continue;
@@ -1156,7 +1136,7 @@ store_events (aj_cont *c, const struct event ev[], size_t nev, double end_at, un
           c->bp_done[k] = 1;
           return AJ_OK;
         }
-      if (k < 0 && (status = add_bp (c, &ev[i].s, 0, c->npts - 1)))
+      if (k < 0 && (status = add_bp (c, &ev[i].s, 0)))
         return status;
     }
   return AJ_OK;
@@ -1243,6 +1223,7 @@ static int
 natural (aj_cont *c, state *s)
 {
   double e[ZMAX];
+  c->keep_w = 0;                /* no other orbit's factorisation: the same on any thread */
   for (;;)
     {
       size_t w = 2 * s->h + 2;
@@ -1318,6 +1299,7 @@ static int
 solve_end (aj_cont *c, double u, state *s)
 {
   c->keep_w = 0;                /* nothing of another branch's: the same on any thread */
+  aj__hb_set_periods (c->hb, 1);   /* (a worker's last job may have been period 2) */
   int status = set_u (c, u);
   if (status)
     return status;
@@ -1456,7 +1438,10 @@ switch_from (aj_cont *c, size_t k, const state *bp, int pd, unsigned *branch)
     s2 = side (wk, k, bp, dir, -1, &b2);
   }
   status = s1 ? s1 : s2;
-  return status ? status : merge (c, wk, (long) k, branch);
+  int redo = 0;
+  if (status == AJ_OK)
+    status = merge (c, wk, (long) k, branch, &redo);
+  return status == AJ_OK && redo ? side (c, k, bp, dir, -1, branch) : status;
 }
 
 /* Both branches leaving branch point K along the null vector of
@@ -1526,7 +1511,9 @@ switch_pds (aj_cont *c, size_t j, unsigned *branch)
   if (status || c->pd_done[j2])
     return status;              /* the first branch ended on the second's orbit */
   c->pd_done[j2] = 1;
-  return merge (c, wk, -1, branch);
+  int redo = 0;
+  status = merge (c, wk, -1, branch, &redo);
+  return status == AJ_OK && redo ? switch_pd (c, j2, branch) : status;
 }
 
 /* Follow from a start S in direction DIR (both ways when DIR is 0: the
@@ -1536,6 +1523,7 @@ follow_start (aj_cont *c, state *s, int dir, aj_branch_start from, unsigned *bra
 {
   if (c->nbr >= c->o.max_branches)
     return AJ_OK;
+  c->keep_w = 0;                /* (on_branch may have factorised another orbit since) */
   start_direction (s, dir ? dir : -1);
   size_t first = c->npts;
   int status = follow (c, s, ++*branch, from, -1);
@@ -1608,10 +1596,18 @@ follow_ends (aj_cont *c, state *s, unsigned *branch)
     }
   }
   status = s1 ? s1 : s2;
+  if (c->ratio == 0)
+    c->ratio = wk->ratio;       /* set by the high end's solve, as one after the other */
+  int redo = 0;
   if (status == AJ_OK && high && !on_branch (c, hi))
-    status = merge (c, wk, -1, branch);
+    status = merge (c, wk, -1, branch, &redo);
   else
     c->evals += end_evals;      /* the high end was solved, as one after the other */
+  if (status == AJ_OK && redo)
+    {
+      c->evals += end_evals;
+      status = follow_start (c, hi, -1, AJ_BRANCH_FROM_MAX, branch);
+    }
   free (hi);
   return status;
 }

@@ -112,8 +112,11 @@ head -n "$H" "$D/s1" > "$D/r1.part"
 ok $? "aj-map: a shard resumed from its header alone merges"
 
 # Two runs on one -o: the second is refused (exit 2, naming the process
-# holding FILE.part) and the first finishes with the right file.
-G="--x mu_m:0.1:10:16 --y freq:0.01:100:16 --quiet --threads 1"
+# holding FILE.part) and the first finishes with the right file.  The
+# first must still be running: shooting on a 24 x 24 grid takes about 2 s
+# (auto's 16 x 16 took 0.2 s once rodas4 integrated its stiff points, and
+# finished before the second started).
+G="--x mu_m:0.1:10:24 --y freq:0.01:100:24 --method shooting --quiet --threads 1"
 "$BIN/aj-map" $G -o "$D/cc-ref" 2> /dev/null
 "$BIN/aj-map" $G -o "$D/cc" 2> /dev/null &
 first=$!

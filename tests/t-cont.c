@@ -433,7 +433,11 @@ main (void)
   co.threads = 1;
   int st1 = aj_cont_run (t1, &p, &co, &mo);
   co.threads = 2;
+  /* (twice on the one workspace: the second run's worker starts where the
+     first left it, on a period-2 branch) */
   int st2 = aj_cont_run (t2, &p, &co, &mo);
+  if (st2 == AJ_OK)
+    st2 = aj_cont_run (t2, &p, &co, &mo);
   int same = st1 == AJ_OK && st2 == AJ_OK && aj_cont_count (t1) == aj_cont_count (t2)
              && aj_cont_branches (t1) == aj_cont_branches (t2) && aj_cont_evals (t1) == aj_cont_evals (t2);
   for (size_t i = 0; same && i < aj_cont_count (t1); i++)
@@ -451,7 +455,7 @@ main (void)
       same = x->start == y->start && x->end == y->end && x->first == y->first
              && x->count == y->count && x->events == y->events && x->value_end == y->value_end;
     }
-  ok (same, "two threads: the same %zu points on %zu branches, the same evaluations, as one (%s, %s)",
+  ok (same, "two threads, a second run on the workspace: the same %zu points on %zu branches, the same evaluations, as one thread on a fresh one (%s, %s)",
       aj_cont_count (t2), aj_cont_branches (t2), aj_strerror (st1), aj_strerror (st2));
   aj_cont_free (t1);
   aj_cont_free (t2);
