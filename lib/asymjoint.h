@@ -459,11 +459,13 @@ typedef enum
   AJ_STEPPER_RK8PD, AJ_STEPPER_RKF45, AJ_STEPPER_RKCK, AJ_STEPPER_RK4,
   AJ_STEPPER_RK2, AJ_STEPPER_RK4IMP, AJ_STEPPER_RK2IMP, AJ_STEPPER_RK1IMP,
   AJ_STEPPER_BSIMP, AJ_STEPPER_MSADAMS, AJ_STEPPER_MSBDF, AJ_STEPPER_RODAS4,
-  AJ_STEPPER_AUTO   /* rk8pd, or bsimp for a drive period longer than
-                       5000 / max|pole| of the linearisation (stiff) */
+  AJ_STEPPER_AUTO   /* rk8pd, or for a drive period longer than
+                       300 (1e-5/rtol)^(1/4) / max|pole| of the linearisation
+                       (stiff) rodas4; below rtol 1e-10 bsimp, past
+                       5000 / max|pole| */
 } aj_stepper;
 /* "rk8pd", "rkf45", "rkck", "rk4", "rk2", "rk4imp", "rk2imp", "rk1imp",
-   "bsimp", "msadams", "msbdf", "auto", NULL. */
+   "bsimp", "msadams", "msbdf", "rodas4", "auto", NULL. */
 extern const char *const aj_stepper_names[];
 /* 1 for the implicit steppers (they use the analytic Jacobian). */
 int aj_stepper_is_implicit (aj_stepper st);

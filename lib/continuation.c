@@ -278,17 +278,10 @@ u_of (const aj_cont *c, double v)
   return c->log_scale ? log (v / o->min) / log (o->max / o->min) : (v - o->min) / (o->max - o->min);
 }
 
-/* P's parameter NAME at V (eta_eff: both muscles' capacities). */
-static int
-set_param (aj_params *p, const char *name, double v)
-{
-  return aj_params_set (p, name, v);
-}
-
 static int
 set_u (aj_cont *c, double u)
 {
-  return set_param (&c->p, c->o.param, value_of (c, u));
+  return aj_params_set (&c->p, c->o.param, value_of (c, u));
 }
 
 static int
@@ -769,8 +762,9 @@ known_bp (const aj_cont *c, const state *s)
   return known_bp_of (c, s, c->period);
 }
 
+/* Branch point S, on a branch of PERIOD, followed (DONE) or not. */
 static int
-add_bp (aj_cont *c, const state *s, int done)
+add_bp (aj_cont *c, const state *s, int done, unsigned period)
 {
   if (reserve (&c->bps, &c->bpcap, c->nbp + 1, sizeof *c->bps))
     AJ_FAIL (GSL_ENOMEM);
@@ -783,7 +777,7 @@ add_bp (aj_cont *c, const state *s, int done)
     AJ_FAIL (GSL_ENOMEM);
   c->bp_period = q;
   c->bps[c->nbp] = *s;
-  c->bp_period[c->nbp] = c->period;
+  c->bp_period[c->nbp] = period;
   c->bp_done[c->nbp++] = done;
   return AJ_OK;
 }
@@ -828,11 +822,8 @@ parallel (aj_cont *c, unsigned need)
   w->lo_theta = c->lo_theta, w->hi_theta = c->hi_theta;
   w->evals = 0, w->keep_w = 0, w->coarse = 0;
   for (size_t i = 0; i < c->nbp; i++)
-    {
-      w->period = c->bp_period[i];
-      if (add_bp (w, &c->bps[i], c->bp_done[i]))
-        return 0;
-    }
+    if (add_bp (w, &c->bps[i], c->bp_done[i], c->bp_period[i]))
+      return 0;
   for (size_t i = 0; i < c->npd; i++)
     if (add_pd (w, &c->pds[i], c->pd_done[i]))
       return 0;
@@ -890,13 +881,8 @@ merge (aj_cont *c, aj_cont *w, long from_bp, unsigned *branch, int *redo)
       c->br[c->nbr++] = br;
       ++*branch;
     }
-  unsigned period = c->period;
   for (size_t j = w->nbp_given; j < w->nbp && status == AJ_OK; j++)
-    {
-      c->period = w->bp_period[j];
-      status = add_bp (c, &w->bps[j], w->bp_done[j]);
-    }
-  c->period = period;
+    status = add_bp (c, &w->bps[j], w->bp_done[j], w->bp_period[j]);
   for (size_t j = w->npd_given; j < w->npd && status == AJ_OK; j++)
     status = add_pd (c, &w->pds[j], w->pd_done[j]);
   return status;
@@ -1136,7 +1122,7 @@ store_events (aj_cont *c, const struct event ev[], size_t nev, double end_at, un
           c->bp_done[k] = 1;
           return AJ_OK;
         }
-      if (k < 0 && (status = add_bp (c, &ev[i].s, 0)))
+      if (k < 0 && (status = add_bp (c, &ev[i].s, 0, c->period)))
         return status;
     }
   return AJ_OK;
@@ -1270,7 +1256,6 @@ on_branch (aj_cont *c, const state *s)
       resize (t, t->h > s->h ? t->h : s->h);
       t->n = samples (c, t->h);
       t->z[2 * t->h + 1] = u;
-      c->keep_w = 0;
       if (natural (c, t) == AJ_OK)
         found = same_point (t->z, t->h, s->z, s->h, fmax (100 * c->acc, 1e-6));
     }
@@ -1298,7 +1283,6 @@ start_direction (state *s, int dir)
 static int
 solve_end (aj_cont *c, double u, state *s)
 {
-  c->keep_w = 0;                /* nothing of another branch's: the same on any thread */
   aj__hb_set_periods (c->hb, 1);   /* (a worker's last job may have been period 2) */
   int status = set_u (c, u);
   if (status)
@@ -1598,16 +1582,15 @@ follow_ends (aj_cont *c, state *s, unsigned *branch)
   status = s1 ? s1 : s2;
   if (c->ratio == 0)
     c->ratio = wk->ratio;       /* set by the high end's solve, as one after the other */
-  int redo = 0;
+  int redo = 1;                 /* (not merged) */
   if (status == AJ_OK && high && !on_branch (c, hi))
     status = merge (c, wk, -1, branch, &redo);
   else
+    high = 0;
+  if (redo)
     c->evals += end_evals;      /* the high end was solved, as one after the other */
-  if (status == AJ_OK && redo)
-    {
-      c->evals += end_evals;
-      status = follow_start (c, hi, -1, AJ_BRANCH_FROM_MAX, branch);
-    }
+  if (status == AJ_OK && high && redo)
+    status = follow_start (c, hi, -1, AJ_BRANCH_FROM_MAX, branch);
   free (hi);
   return status;
 }
@@ -1666,7 +1649,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
              const aj_steady_options *so)
 {
   aj_params probe = *p;
-  if (o->param == NULL || set_param (&probe, o->param, o->min) == GSL_EINVAL || !(o->min < o->max) || !isfinite (o->min)
+  if (o->param == NULL || aj_params_set (&probe, o->param, o->min) == GSL_EINVAL || !(o->min < o->max) || !isfinite (o->min)
       || !isfinite (o->max) || !(o->accuracy > 0) || !(o->ds_min > 0 && o->ds_min <= o->ds
                                                       && o->ds <= o->ds_max)
       || o->max_points < 2 || !(o->spin_limit > 0) || so->nharm < 1
@@ -1683,8 +1666,7 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
   c->ratio = 0;
   c->evals = 0;
   c->keep_w = 0;
-  c->period = 1;
-  aj__hb_set_periods (c->hb, 1);   /* (a last run may have ended on period 2) */
+  c->period = 1;                /* (solve_end puts the workspace on one period) */
   c->log_scale = o->min > 0 && o->max / o->min >= 10;
   c->by_freq = strcmp (o->param, "freq") == 0;
   c->lo_theta = p->theta_rest - o->spin_limit;
@@ -1699,7 +1681,6 @@ aj_cont_run (aj_cont *c, const aj_params *p, const aj_cont_options *o,
     status = follow_seeds (c, s, &branch);
   if (status == AJ_OK && o->branch_switch)
     status = switch_all (c, &branch);
-  c->period = 1;
   free (s);
   c->nseeds = 0;
   return status;

@@ -304,6 +304,26 @@ set_size (aj_hb *hb, size_t h, size_t n)
   sample_drive (hb);
 }
 
+/* Whether the grid kept is that of the series X (the workspace's H
+   harmonics; the model is checked where it changes, check_params). */
+static int
+grid_holds (const aj_hb *hb, const double x[])
+{
+  return hb->grid > 0 && hb->grid_h == hb->h
+         && memcmp (hb->grid_x, x, (2 * hb->h + 1) * sizeof *x) == 0;
+}
+
+/* The grid's G / 2 points moved to the even places of G, in place from
+   the top (entry j / 2 is still the old one there); the odd places, the
+   midpoints, are the caller's to fill. */
+static void
+spread_grid (aj_hb *hb, size_t g)
+{
+  for (size_t j = g; j-- > 0;)
+    if (j % 2 == 0)
+      hb->grid_a2[j] = hb->grid_a2[j / 2], hb->grid_a3[j] = hb->grid_a3[j / 2];
+}
+
 /* The torque's derivatives at the samples, as the variational equation's
    coefficients on the grid, for the series X.  HALVES: only the odd
    samples are new, the even ones those of the grid kept at half the
@@ -311,31 +331,43 @@ set_size (aj_hb *hb, size_t h, size_t n)
 static void
 keep_grid (aj_hb *hb, const double x[], int halves)
 {
-  size_t n = hb->n, m = 2 * hb->h + 1;
+  size_t n = hb->n;
   double inv = 1 / hb->p.inertia, *a2 = hb->grid_a2, *a3 = hb->grid_a3;
   if (halves)
     {
-      if (!(2 * hb->grid == n && hb->grid_h == hb->h
-            && memcmp (hb->grid_x, x, m * sizeof *x) == 0))
+      if (!(2 * hb->grid == n && grid_holds (hb, x)))
         {
           hb->grid = 0;
           return;
         }
-      /* spread in place from the top: entry j / 2 is still the old one */
-      for (size_t j = n; j-- > 0;)
-        if (j % 2)
-          a2[j] = hb->d_theta[j] * inv, a3[j] = hb->d_omega[j] * inv;
-        else
-          a2[j] = a2[j / 2], a3[j] = a3[j / 2];
+      spread_grid (hb, n);
+      for (size_t j = 1; j < n; j += 2)
+        a2[j] = hb->d_theta[j] * inv, a3[j] = hb->d_omega[j] * inv;
     }
   else
     {
       for (size_t j = 0; j < n; j++)
         a2[j] = hb->d_theta[j] * inv, a3[j] = hb->d_omega[j] * inv;
-      memcpy (hb->grid_x, x, m * sizeof *x);
+      memcpy (hb->grid_x, x, (2 * hb->h + 1) * sizeof *x);
       hb->grid_h = hb->h;
     }
   hb->grid = n;
+}
+
+/* R's rows from T's coefficients G (analyse's) at the series X:
+   SCALE (-STIFF k^2 x_k - 2 T_k), the inertia's term and the torque's
+   (STIFF J w^2 and SCALE 1 for R itself). */
+static void
+residual_rows (const aj_hb *hb, const double x[], const fftw_complex *g, double stiff,
+               double scale, double r[])
+{
+  r[0] = -scale * g[0][0];
+  for (size_t k = 1; k <= hb->h; k++)
+    {
+      double k2 = (double) (k * k);
+      r[2 * k - 1] = scale * (-stiff * k2 * x[2 * k - 1] - 2 * g[k][0]);
+      r[2 * k] = scale * (-stiff * k2 * x[2 * k] + 2 * g[k][1]);
+    }
 }
 
 /* R = coefficients of J theta-double-dot - T at X, and (JAC not NULL) dR/dX;
@@ -374,13 +406,7 @@ evaluate_known (aj_hb *hb, const double x[], double r[], double *jac, double *tr
       *tres = worst;
     }
   analyse (hb, hb->torque, hb->g_theta);   /* scratch: T's coefficients */
-  r[0] = -hb->g_theta[0][0];
-  for (size_t k = 1; k <= h; k++)
-    {
-      double k2 = (double) (k * k);
-      r[2 * k - 1] = -jw2 * k2 * x[2 * k - 1] - 2 * hb->g_theta[k][0];
-      r[2 * k] = -jw2 * k2 * x[2 * k] + 2 * hb->g_theta[k][1];
-    }
+  residual_rows (hb, x, hb->g_theta, jw2, 1, r);
   if (jac == NULL)
     return;
   analyse (hb, hb->d_theta, hb->g_theta);
@@ -911,28 +937,24 @@ variational_samples (aj_hb *hb, size_t k, double delta, double a2[], double a3[]
 static int
 ensure_grid (aj_hb *hb, size_t g)
 {
-  size_t m = 2 * hb->h + 1;
-  int kept = hb->grid > 0 && hb->grid_h == hb->h
-             && memcmp (hb->grid_x, hb->x, m * sizeof *hb->x) == 0;
+  int kept = grid_holds (hb, hb->x);
   if (kept && hb->grid >= g && hb->grid % g == 0)
     return AJ_OK;
   if (kept && hb->grid * 2 == g)
     {
-      /* the midpoints: the old points move to the even places */
+      /* the midpoints */
       size_t k = hb->grid;
       variational_samples (hb, k, M_PI / (double) k, hb->theta, hb->omega);
-      for (size_t j = g; j-- > 0;)
-        if (j % 2)
-          hb->grid_a2[j] = hb->theta[j / 2], hb->grid_a3[j] = hb->omega[j / 2];
-        else
-          hb->grid_a2[j] = hb->grid_a2[j / 2], hb->grid_a3[j] = hb->grid_a3[j / 2];
+      spread_grid (hb, g);
+      for (size_t j = 1; j < g; j += 2)
+        hb->grid_a2[j] = hb->theta[j / 2], hb->grid_a3[j] = hb->omega[j / 2];
     }
   else
     {
       if (g > hb->nmax)
         AJ_FAIL (GSL_EINVAL);
       variational_samples (hb, g, 0, hb->grid_a2, hb->grid_a3);
-      memcpy (hb->grid_x, hb->x, m * sizeof *hb->x);
+      memcpy (hb->grid_x, hb->x, (2 * hb->h + 1) * sizeof *hb->x);
       hb->grid_h = hb->h;
     }
   hb->grid = g;
@@ -1183,21 +1205,15 @@ aj__hb_adopt (aj_hb *hb, const aj_params *p, size_t h, size_t n, const double x[
 void
 aj__hb_dfreq (aj_hb *hb, const double x[], double dr[])
 {
-  size_t n = hb->n, h = hb->h;
-  /* w the series' base frequency, 2 pi f / q: dw/df = 2 pi / q */
-  double w = base_w (hb), jw = hb->p.inertia * w, dwdf = AJ_TWO_PI / (double) hb->q;
+  /* w the series' base frequency, 2 pi f / q: dw/df = 2 pi / q; the
+     inertia's J w^2 gives 2 J w */
+  double w = base_w (hb);
   /* dT/dw = T_omega domega/dw = T_omega dtheta/dtau at the samples (the
      last evaluation's), its coefficients into g_omega (scratch here) */
-  for (size_t j = 0; j < n; j++)
+  for (size_t j = 0; j < hb->n; j++)
     hb->accel[j] = hb->d_omega[j] * hb->omega[j] / w;
   analyse (hb, hb->accel, hb->g_omega);
-  dr[0] = -dwdf * hb->g_omega[0][0];
-  for (size_t k = 1; k <= h; k++)
-    {
-      double k2 = (double) (k * k);
-      dr[2 * k - 1] = dwdf * (-2 * jw * k2 * x[2 * k - 1] - 2 * hb->g_omega[k][0]);
-      dr[2 * k] = dwdf * (-2 * jw * k2 * x[2 * k] + 2 * hb->g_omega[k][1]);
-    }
+  residual_rows (hb, x, hb->g_omega, 2 * hb->p.inertia * w, AJ_TWO_PI / (double) hb->q, dr);
 }
 
 void

@@ -221,8 +221,9 @@ ros_apply (void *vstate, size_t dim, double t, double h, double y[], double yerr
   return GSL_SUCCESS;
 }
 
+/* The stepper and the control need nothing of the driver. */
 static int
-ros_set_driver (void *vstate, const gsl_odeiv2_driver *d)
+no_driver (void *vstate, const gsl_odeiv2_driver *d)
 {
   (void) vstate, (void) d;
   return GSL_SUCCESS;
@@ -235,6 +236,9 @@ ros_reset (void *vstate, size_t dim)
   return GSL_SUCCESS;
 }
 
+/* The order the step adjustment assumes: Rodas4's error on a stiff
+   component goes as h^2 (the order reduction above), not h^4, and it is
+   that component that sets the step on a slow stiff orbit. */
 static unsigned int
 ros_order (void *vstate)
 {
@@ -249,7 +253,7 @@ ros_free (void *vstate)
 }
 
 static const gsl_odeiv2_step_type rodas4_type = {
-  "rodas4", 1, 1, ros_alloc, ros_apply, ros_set_driver, ros_reset, ros_order, ros_free
+  "rodas4", 1, 1, ros_alloc, ros_apply, no_driver, ros_reset, ros_order, ros_free
 };
 
 const gsl_odeiv2_step_type *const aj__step_rodas4 = &rodas4_type;
@@ -338,14 +342,8 @@ angle_errlevel (void *vstate, const double y, const double dydt, const double h,
 {
   (void) dydt, (void) h;
   const angle_control *c = vstate;
-  *errlev = c->atol + c->rtol * fabs (y) / (ind % 2 ? c->rate : 1);
-  return GSL_SUCCESS;
-}
-
-static int
-angle_set_driver (void *vstate, const gsl_odeiv2_driver *d)
-{
-  (void) vstate, (void) d;
+  /* omega-like as in angle_pairs: omega, and the monodromy's omega row */
+  *errlev = c->atol + c->rtol * fabs (y) / (ind == 1 || ind >= 4 ? c->rate : 1);
   return GSL_SUCCESS;
 }
 
@@ -356,7 +354,7 @@ angle_free (void *vstate)
 }
 
 static const gsl_odeiv2_control_type angle_type = {
-  "angle", angle_alloc, angle_init, angle_hadjust, angle_errlevel, angle_set_driver, angle_free
+  "angle", angle_alloc, angle_init, angle_hadjust, angle_errlevel, no_driver, angle_free
 };
 
 gsl_odeiv2_control *

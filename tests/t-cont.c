@@ -210,6 +210,25 @@ against_shooting (const aj_cont *c, unsigned period, size_t first, size_t last, 
   return n;
 }
 
+/* The stable points of PERIOD among FIRST..LAST (every STEP-th) against
+   shooting, as four checks: at least LEAST compared; p2p and bias within
+   2e-9 rad (1.2e-7 deg: the series' accuracy in the callers' runs, 1e-9
+   rad, twice); the multipliers within 1e-6 (the issue's bar).  WHAT
+   names them, OVER qualifies p2p. */
+static void
+check_shooting (const aj_cont *c, unsigned period, size_t first, size_t last, size_t step,
+                size_t least, const char *what, const char *over)
+{
+  double w[3];
+  size_t n = against_shooting (c, period, first, last, step, w);
+  diag ("%s: %zu compared: p2p within %.3g deg, bias %.3g deg, multipliers %.3g", what, n,
+        w[0] * DEG, w[1] * DEG, w[2]);
+  ok (n >= least, "%s: at least %zu compared (%zu)", what, least, n);
+  is_double (w[0] * DEG, 0, 1.2e-7, "%s: p2p as shooting's%s (deg)", what, over);
+  is_double (w[1] * DEG, 0, 1.2e-7, "%s: bias as shooting's (deg)", what);
+  is_double (w[2], 0, 1e-6, "%s: Floquet multipliers as shooting's", what);
+}
+
 /* The point before event E on its branch (the side the branch came from). */
 static const aj_cont_point *
 before (const aj_cont *c, const aj_cont_point *e)
@@ -303,15 +322,7 @@ main (void)
      p2p within 2e-9 rad (1.2e-7 deg) and shooting's own error (rtol 1e-12)
      far below; the target is 1e-4 deg.  The multipliers: HB's Floquet
      tolerance is 1e-7 on the trace and determinant (the target 1e-6). */
-  double w1[3];
-  size_t compared = against_shooting (c, 1, 0, aj_cont_count (c), 2, w1);
-  double worst_p2p = w1[0], worst_bias = w1[1], worst_mu = w1[2];
-  diag ("%zu stable points: p2p within %.3g deg, bias %.3g deg, multipliers %.3g", compared,
-        worst_p2p * DEG, worst_bias * DEG, worst_mu);
-  ok (compared >= 30, "at least 30 stable points compared (%zu)", compared);
-  is_double (worst_p2p * DEG, 0, 1.2e-7, "stable points: p2p as shooting's (deg)");
-  is_double (worst_bias * DEG, 0, 1.2e-7, "stable points: bias as shooting's (deg)");
-  is_double (worst_mu, 0, 1e-6, "stable points: Floquet multipliers as shooting's");
+  check_shooting (c, 1, 0, aj_cont_count (c), 2, 30, "stable points", "");
 
   /* The fold: shooting on the lower branch 2.5e-4 and 1e-3 below it.
      With (1 - mu)^2 = A d + B d^2 (d the distance in f) the two-point
@@ -373,15 +384,8 @@ main (void)
   /* Its stable points (after the first) against shooting over two drive
      periods from their orbits: as for period 1, p2p and bias within
      2e-9 rad (1.2e-7 deg), the multipliers within 1e-6. */
-  double w2[3];
-  size_t n2s = against_shooting (c, 2, b5->first + 1, b5->first + b5->count, 1, w2);
-  double w2_p2p = w2[0], w2_bias = w2[1], w2_mu = w2[2];
-  diag ("period 2: %zu stable points: p2p within %.3g deg, bias %.3g deg, multipliers %.3g", n2s,
-        w2_p2p * DEG, w2_bias * DEG, w2_mu);
-  ok (n2s >= 3, "period 2: at least 3 stable points compared (%zu)", n2s);
-  is_double (w2_p2p * DEG, 0, 1.2e-7, "period 2: p2p as shooting's over two periods (deg)");
-  is_double (w2_bias * DEG, 0, 1.2e-7, "period 2: bias as shooting's (deg)");
-  is_double (w2_mu, 0, 1e-6, "period 2: multipliers as shooting's");
+  check_shooting (c, 2, b5->first + 1, b5->first + b5->count, 1, 3, "period 2",
+                  " over two periods");
   /* Its period doubling (the cascade's second): where the two-period
      map's multiplier passes -1, extrapolated linearly from 2e-5 and 4e-5
      above it.  The extrapolation's error goes as the product of the two
