@@ -102,12 +102,17 @@ shoot2 (double f, const double y0[2], orbit2 *o)
   if (!status && it == 20)
     status = AJ_ENOCONVERGE;
   /* The monodromy at the orbit found, Richardson-extrapolated from steps
-     of 1e-6 and 2e-6: a central difference's error is its step squared
-     times the map's third derivative, 1.8e-6 of the multipliers at 1e-6
-     here (1.8e-2 at 1e-4), which the extrapolation removes; what is left
-     is the integration's error (rtol 1e-12) over the step, about 1e-7. */
+     of 3e-5 and 6e-5.  A central difference's error is its step squared
+     times the map's third derivative (1.8e-6 of the multipliers at 1e-6,
+     1.8e-2 at 1e-4), which the extrapolation removes to fourth order.
+     The integration's error (rtol 1e-12) is not smooth in the start (the
+     step sequence changes with it), so it enters as noise of about rtol
+     over the step: at steps of 1e-6 the PD's location below moved by 6e-8
+     between starts 1e-9 apart (measured), at 3e-5 by 1.2e-9.  Beyond,
+     the truncation takes over: 1e-4 left 6.6e-8 in the multipliers
+     (against continuation's), 3e-4 5.5e-6, 3e-5 2.7e-8. */
   double j1[4], j2[4];
-  if (!status && !(status = map_jacobian (s, f, y, 1e-6, j1)) && !(status = map_jacobian (s, f, y, 2e-6, j2)))
+  if (!status && !(status = map_jacobian (s, f, y, 3e-5, j1)) && !(status = map_jacobian (s, f, y, 6e-5, j2)))
     for (int i = 0; i < 4; i++)
       jac[i] = (4 * j1[i] - j2[i]) / 3;
   enum { N = 4096 };
@@ -390,9 +395,9 @@ main (void)
      map's multiplier passes -1, extrapolated linearly from 2e-5 and 4e-5
      above it.  The extrapolation's error goes as the product of the two
      distances: 1.6e-6 from 5e-4 and 1e-3 (measured), so 2.6e-9 from
-     these; the multipliers' (2e-7, above) over the slope of mu in f
-     (about 45: from +1 to -1 between the two PDs) adds 5e-9; 2e-8 holds
-     both.  (AUTO-07p's location, 13.64214978, is 7e-8 below: see
+     these; the multipliers' (3e-8, above) over the slope of mu in f
+     (about 45: from +1 to -1 between the two PDs) adds 1e-9, and the
+     reference's own noise (above) 1.2e-9; 2e-8 holds them all.  (AUTO-07p's location, 13.64214978, is 7e-8 below: see
      peer-auto.sh.) */
   const aj_cont_point *pd5 = NULL;
   for (size_t i = b5->first; i < b5->first + b5->count; i++)
