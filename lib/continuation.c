@@ -37,6 +37,8 @@
 #define MAX_CORRECT 8           /* Newton steps of one correction */
 #define MAX_CHORD 30            /* chord steps, before Newton takes over */
 #define CHORD_RATE 0.8          /* the contraction they must show */
+#define AA_STALL 3              /* mixed chord steps without a new least */
+#define AA_GROWTH 10            /* or one this far above it: they fail */
 #define FD_STEP 1e-6            /* in u, for R_u by central differences */
 #define LOCATE_TOL 1e-11        /* arclength, for an event's location */
 #define MAX_ANGLE 0.15          /* rad between successive tangents */
@@ -81,6 +83,17 @@ typedef struct
   double x[2 * AJ_MAX_HARMONICS + 1];
 } seed;
 
+/* Anderson's mixing of the chord steps (below): the last AA_DEPTH
+   differences of iterates and of their steps. */
+#define AA_DEPTH 5
+
+typedef struct
+{
+  int k;                                 /* columns held (<= AA_DEPTH) */
+  double dx[AA_DEPTH][ZMAX], dg[AA_DEPTH][ZMAX];
+  double x[ZMAX], g[ZMAX];               /* the last iterate and its step */
+} mixing;
+
 struct aj_cont
 {
   aj_hb *hb;
@@ -115,6 +128,7 @@ struct aj_cont
   size_t nseeds, seedcap;
   unsigned long evals;
   int coarse;                   /* the branch's last multipliers beyond resolving */
+  mixing mixing;                /* the chord steps' history */
   double *keep;                 /* the last tangent's factorisation, for the */
   size_t *keep_perm, keep_w;    /* corrector's chord steps (keep_w 0: none) */
   int lu_fresh, lu_sign;        /* c->a holds the corrector's last LU, with */
@@ -374,12 +388,83 @@ norm_inf (const double a[], size_t w)
   return s;
 }
 
-/* Chord steps from S->z towards the branch in the plane through ZP
-   normal to NORMAL, with a factorisation LU (PERM) of the augmented
+/* Anderson's mixing of the last AA_DEPTH chord steps (Walker and Ni,
+   SIAM J. Numer. Anal. 49, 2011): the chord iteration z <- z + g(z),
+   g = -K^-1 F(z) with K a nearby point's factorisation, converges only
+   as fast as K^-1 J is near the identity, and near a saddle a few of its
+   directions are not (the chord steps stall or grow at 1e-5 rad after
+   contracting at 0.1).  Each step is instead the combination of the last
+   ones whose g is least (a least-squares problem of AA_DEPTH columns):
+   a secant correction of K on those directions, for a residual and a
+   back-substitution a step, where the alternative is a factorisation.
+   Z + G mixed with the history MX holds (W components), MX updated; the
+   first step of a run (MX->k < 0) is the plain chord step. */
+static void
+mix (mixing *mx, double z[], const double g[], size_t w)
+{
+  if (mx->k >= 0)
+    {
+      /* the newest differences go last; the oldest falls out when full */
+      if (mx->k == AA_DEPTH)
+        {
+          memmove (mx->dx[0], mx->dx[1], (AA_DEPTH - 1) * sizeof mx->dx[0]);
+          memmove (mx->dg[0], mx->dg[1], (AA_DEPTH - 1) * sizeof mx->dg[0]);
+          mx->k--;
+        }
+      for (size_t i = 0; i < w; i++)
+        {
+          mx->dx[mx->k][i] = z[i] - mx->x[i];
+          mx->dg[mx->k][i] = g[i] - mx->g[i];
+        }
+      mx->k++;
+    }
+  else
+    mx->k = 0;
+  memcpy (mx->x, z, w * sizeof *z);
+  memcpy (mx->g, g, w * sizeof *g);
+  double gamma[AA_DEPTH] = { 0 };
+  int k = mx->k;
+  if (k > 0)
+    {
+      /* gamma = argmin |g - dG gamma|, by GSL's Householder QR */
+      double a[ZMAX * AA_DEPTH], tau[AA_DEPTH], rhs[ZMAX], res[ZMAX];
+      for (size_t i = 0; i < w; i++)
+        for (int j = 0; j < k; j++)
+          a[i * k + j] = mx->dg[j][i];
+      memcpy (rhs, g, w * sizeof *g);
+      gsl_matrix_view av = gsl_matrix_view_array (a, w, k);
+      gsl_vector_view tv = gsl_vector_view_array (tau, k), bv = gsl_vector_view_array (rhs, w),
+                      gv = gsl_vector_view_array (gamma, k), rv = gsl_vector_view_array (res, w);
+      int ok = !gsl_linalg_QR_decomp (&av.matrix, &tv.vector);
+      for (int j = 0; ok && j < k; j++)   /* dependent columns: start again */
+        ok = fabs (a[j * k + j]) > 1e-12 * norm_inf (g, w);
+      if (ok)
+        ok = !gsl_linalg_QR_lssolve (&av.matrix, &tv.vector, &bv.vector, &gv.vector,
+                                     &rv.vector);
+      for (int j = 0; ok && j < k; j++)
+        ok = isfinite (gamma[j]);
+      if (!ok)
+        {
+          mx->k = 0;
+          k = 0;
+        }
+    }
+  for (size_t i = 0; i < w; i++)
+    {
+      double d = g[i];
+      for (int j = 0; j < k; j++)
+        d -= gamma[j] * (mx->dx[j][i] + mx->dg[j][i]);
+      z[i] += d;
+    }
+}
+
+/* Chord steps, mixed, from S->z towards the branch in the plane through
+   ZP normal to NORMAL, with a factorisation LU (PERM) of the augmented
    matrix at a nearby point: residuals only, no Jacobian and no
    factorisation, each far cheaper than a factorisation (at 128 harmonics
-   a hundredth of one).  0 when they converge to the tolerance TOL,
-   each step at most CHORD_RATE of the one before (the first of LAST). */
+   a hundredth of one).  0 when a step is below the tolerance TOL (with
+   the CHORD_RATE contraction's margin); 1 when the first is not at most
+   CHORD_RATE of LAST, or they stop falling. */
 static int
 chord (aj_cont *c, state *s, const double zp[], const double normal[], double tol,
        double *lu, size_t *perm_data, double last)
@@ -388,6 +473,10 @@ chord (aj_cont *c, state *s, const double zp[], const double normal[], double to
   gsl_matrix_view k = gsl_matrix_view_array (lu, w, w);
   gsl_permutation perm = { w, perm_data };
   gsl_vector_view b = gsl_vector_view_array (c->rhs, w), x = gsl_vector_view_array (c->dz, w);
+  mixing *mx = &c->mixing;
+  mx->k = -1;
+  double best = INFINITY;
+  int since_best = 0;
   for (int it = 0; it < MAX_CHORD; it++)
     {
       if (residual (c, s->h, s->n, s->z, s->z[m], c->rhs, NULL))
@@ -398,14 +487,22 @@ chord (aj_cont *c, state *s, const double zp[], const double normal[], double to
       c->rhs[m] = off;
       if (gsl_linalg_LU_solve (&k.matrix, &perm, &b.vector, &x.vector))
         return 1;
-      for (size_t i = 0; i < w; i++)
-        s->z[i] -= c->dz[i];
       double step = norm_inf (c->dz, w);
-      if (!isfinite (step) || step > CHORD_RATE * last)
+      if (!isfinite (step) || (it == 0 && step > CHORD_RATE * last))
         return 1;
       if (step <= tol * (1 - CHORD_RATE))   /* the error left: below tol */
-        return 0;
-      last = step;
+        {
+          for (size_t i = 0; i < w; i++)
+            s->z[i] -= c->dz[i];
+          return 0;
+        }
+      if (step < best)
+        best = step, since_best = 0;
+      else if (++since_best >= AA_STALL || step > AA_GROWTH * best)
+        return 1;
+      for (size_t i = 0; i < w; i++)
+        c->dz[i] = -c->dz[i];
+      mix (mx, s->z, c->dz, w);
     }
   return 1;
 }
@@ -920,7 +1017,16 @@ odd_part (const state *s)
   return r;
 }
 
-/* A step from A of DS into B: corrected, its tangent. */
+/* B's top harmonics are above the accuracy, and the workspace has more. */
+static int
+needs_harmonics (const aj_cont *c, const state *b)
+{
+  return top2 (b->z, b->h) > c->acc / 2 && b->h < c->hmax;
+}
+
+/* A step from A of DS into B: corrected, and its tangent unless it needs
+   more harmonics (grow computes it at the size it grows to: a
+   factorisation fewer). */
 static int
 step (aj_cont *c, const state *a, double ds, state *b)
 {
@@ -930,42 +1036,45 @@ step (aj_cont *c, const state *a, double ds, state *b)
     zp[i] = a->z[i] + ds * a->t[i];
   b->h = a->h, b->n = a->n;
   int status = correct (c, b, zp, a->t);
-  if (!status)
+  if (!status && !needs_harmonics (c, b))   /* else grow's, at its size */
     status = tangent (c, b, a->t);
-  if (status)
-    return status;
-  if (acos (fmin (1, dot (a->t, b->t, w))) > MAX_ANGLE)
-    AJ_FAIL (AJ_ENOBALANCE);    /* too sharp a turn: a smaller step */
-  return AJ_OK;
+  return status;
+}
+
+/* The step from A to B turns by at most MAX_ANGLE. */
+static int
+turn_ok (const state *a, const state *b)
+{
+  return acos (fmin (1, dot (a->t, b->t, 2 * a->h + 2))) <= MAX_ANGLE;
 }
 
 /* The point ST with more harmonics, if its top ones need them; A (the
-   previous point) grown alike; *GREW 1 when they grew. */
+   previous point) grown alike; *GREW 1 when they grew, and ST's tangent
+   is still to compute. */
 static int
 grow (aj_cont *c, state *a, state *st, int *grew)
 {
   *grew = 0;
-  while (top2 (st->z, st->h) > c->acc / 2 && st->h < c->hmax)
+  while (needs_harmonics (c, st))
     {
       size_t h = st->h + (st->h / 2 > 2 ? st->h / 2 : 2);
       h = h > c->hmax ? c->hmax : h;
-      state *s[2] = { a, st };
-      for (int i = 0; i < 2; i++)
-        {
-          resize (s[i], h);
-          s[i]->n = samples (c, h);
-          double zp[ZMAX], t[ZMAX];
-          memcpy (zp, s[i]->z, (2 * h + 2) * sizeof *zp);
-          memcpy (t, s[i]->t, (2 * h + 2) * sizeof *t);
-          /* A, on the branch already (the new harmonics are below the
-             accuracy), needs only its tangent and BP test at the new size
-             (it keeps its measurement); ST is corrected */
-          int status = i == 0 ? AJ_OK : correct (c, s[i], zp, t);
-          if (!status)
-            status = tangent (c, s[i], t);
-          if (status)
-            return status;
-        }
+      /* A, on the branch already (the new harmonics are below the
+         accuracy), needs only its tangent and BP test at the new size
+         (it keeps its measurement); ST is corrected in the plane normal
+         to it, as the step was, with its factorisation's chord steps */
+      double zp[ZMAX], t[ZMAX];
+      resize (a, h);
+      a->n = samples (c, h);
+      memcpy (t, a->t, (2 * h + 2) * sizeof *t);
+      int status = tangent (c, a, t);
+      resize (st, h);
+      st->n = a->n;
+      memcpy (zp, st->z, (2 * h + 2) * sizeof *zp);
+      if (!status)
+        status = correct (c, st, zp, a->t);
+      if (status)
+        return status;
       *grew = 1;
     }
   return AJ_OK;
@@ -1016,6 +1125,12 @@ advance (aj_cont *c, state *a, state *b, double *ds, int *grew, int *end)
   for (;;)
     {
       int status = step (c, a, *ds, b);
+      if (!status && (status = grow (c, a, b, grew)))
+        return status;
+      if (!status && *grew)
+        status = tangent (c, b, a->t);
+      if (!status && !turn_ok (a, b))
+        status = AJ_ENOBALANCE;   /* too sharp a turn */
       if (status == AJ_ENOBALANCE || status == GSL_EDOM)
         {
           if ((*ds /= 2) < c->o.ds_min)
@@ -1025,7 +1140,7 @@ advance (aj_cont *c, state *a, state *b, double *ds, int *grew, int *end)
             }
           continue;
         }
-      if (status || (status = grow (c, a, b, grew)))
+      if (status)
         return status;
       if (top2 (b->z, b->h) > c->acc / 2)
         {
