@@ -1019,6 +1019,35 @@ first_steps (const aj_hb *hb)
   return hb->n < 32 ? 16 : hb->n / 2;
 }
 
+/* The trace and determinant of the monodromy M scaled by exp (L). */
+static void
+trace_det (const double m[4], double l, double td[2])
+{
+  double s = exp (l);
+  td[0] = s * (m[0] + m[3]);
+  td[1] = s * s * (m[0] * m[3] - m[1] * m[2]);
+}
+
+/* M at K steps and M0 at K / 2 (scaled by exp (L), exp (L0)),
+   Richardson-extrapolated: the method is symmetric, its error even in
+   the step, so what is left is sixth order. */
+static void
+extrapolate (const double m[4], double l, const double m0[4], double l0, double e[4])
+{
+  double s = exp (l), s0 = exp (l0);
+  for (int q = 0; q < 4; q++)
+    e[q] = s * m[q] + (s * m[q] - s0 * m0[q]) / 15;
+}
+
+/* The traces and determinants A and B within SCALE times FLOQUET_TOL
+   (the trace relative to its size when above 1: an orbit near a saddle). */
+static int
+settled (const double a[2], const double b[2], double scale)
+{
+  return fabs (a[0] - b[0]) <= scale * FLOQUET_TOL * fmax (1, fabs (a[0]))
+         && fabs (a[1] - b[1]) <= scale * FLOQUET_TOL;
+}
+
 int
 aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
 {
@@ -1026,36 +1055,47 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
     AJ_FAIL (GSL_EINVAL);
   unsigned long before = hb->evals;
   /* Steps doubled until the trace and determinant (which fix the
-     multipliers) settle. */
+     multipliers) settle: the finer of two passes is off by about a
+     fifteenth of their difference (a fourth-order method).  From the
+     third pass on, the extrapolations of the last two pairs may settle
+     first: each is off by about a 63rd of their difference (sixth order),
+     provided the passes show the fourth order's sixteenfold fall (at
+     least eightfold: the error's leading term has taken over). */
   size_t k = first_steps (hb);
-  double m0[4], m1[4], m2[4], l0, l1, l2;
-  int status = monodromy (hb, k, m1, &l1);
+  double m0[4], m1[4], m2[4], l0 = 0, l1, l2, td0[2], td1[2], td2[2], e1[4] = { 0 };
+  int status = monodromy (hb, k, m1, &l1), passes = 1;
+  trace_det (m1, l1, td1);
   for (; status == AJ_OK;)
     {
       if ((status = monodromy (hb, 2 * k, m2, &l2)))
         break;
-      double s1 = exp (l1), s2 = exp (l2);
-      double tr1 = s1 * (m1[0] + m1[3]), tr2 = s2 * (m2[0] + m2[3]);
-      double det1 = s1 * s1 * (m1[0] * m1[3] - m1[1] * m1[2]);
-      double det2 = s2 * s2 * (m2[0] * m2[3] - m2[1] * m2[2]);
+      trace_det (m2, l2, td2);
       k *= 2;
+      passes++;
+      double e2[4], te1[2], te2[2];
+      extrapolate (m2, l2, m1, l1, e2);
+      int early = 0;
+      if (passes >= 3)
+        {
+          trace_det (e1, 0, te1);
+          trace_det (e2, 0, te2);
+          double d1 = fmax (fabs (td1[0] - td0[0]) / fmax (1, fabs (td1[0])), fabs (td1[1] - td0[1]));
+          double d2 = fmax (fabs (td2[0] - td1[0]) / fmax (1, fabs (td2[0])), fabs (td2[1] - td1[1]));
+          early = d2 <= d1 / 8 && settled (te2, te1, 63);
+        }
       memcpy (m0, m1, sizeof m0);
       memcpy (m1, m2, sizeof m1);
+      memcpy (e1, e2, sizeof e1);
+      memcpy (td0, td1, sizeof td0);
+      memcpy (td1, td2, sizeof td1);
       l0 = l1, l1 = l2;
-      /* A fourth-order method: the finer result is off by about a
-         fifteenth of the change, and the extrapolation by far less.  The
-         trace relative to its size when above 1 (an orbit near a saddle). */
-      if ((fabs (tr2 - tr1) <= 15 * FLOQUET_TOL * fmax (1, fabs (tr2))
-           && fabs (det2 - det1) <= 15 * FLOQUET_TOL)
-          || k >= FLOQUET_MAX_STEPS || 2 * k > hb->nmax)
+      if (early || settled (td1, td0, 15) || k >= FLOQUET_MAX_STEPS || 2 * k > hb->nmax)
         break;
     }
   if (status)
     return status;
   /* With the last two (K and 2K steps) Richardson-extrapolated. */
-  double s = exp (l1), s0 = exp (l0);
-  for (int q = 0; q < 4; q++)
-    mono[q] = s * m1[q] + (s * m1[q] - s0 * m0[q]) / 15;
+  extrapolate (m1, l1, m0, l0, mono);
   if (evals)
     *evals = hb->evals - before;
   return AJ_OK;
