@@ -131,7 +131,8 @@ struct aj_cont
   mixing mixing;                /* the chord steps' history */
   double *keep;                 /* the last tangent's factorisation, for the */
   size_t *keep_perm, keep_w;    /* corrector's chord steps (keep_w 0: none) */
-  int lu_fresh, lu_sign;        /* c->a holds the corrector's last LU, with */
+  int lu_fresh, lu_sign;        /* c->a holds the corrector's last LU, of */
+  size_t lu_w;                  /* this size, with */
   double lu_normal[ZMAX];       /* this last row */
 };
 
@@ -404,8 +405,9 @@ mix (mixing *mx, double z[], const double g[], size_t w)
 {
   if (mx->k >= 0)
     {
-      /* the newest differences go last; the oldest falls out when full */
-      if (mx->k == AA_DEPTH)
+      /* the newest differences go last; the oldest falls out when full
+         (at most W of them: the least squares need as many rows) */
+      if (mx->k == AA_DEPTH || (size_t) mx->k == w)
         {
           memmove (mx->dx[0], mx->dx[1], (AA_DEPTH - 1) * sizeof mx->dx[0]);
           memmove (mx->dg[0], mx->dg[1], (AA_DEPTH - 1) * sizeof mx->dg[0]);
@@ -436,8 +438,9 @@ mix (mixing *mx, double z[], const double g[], size_t w)
       gsl_vector_view tv = gsl_vector_view_array (tau, k), bv = gsl_vector_view_array (rhs, w),
                       gv = gsl_vector_view_array (gamma, k), rv = gsl_vector_view_array (res, w);
       int ok = !gsl_linalg_QR_decomp (&av.matrix, &tv.vector);
+      double scale = 1e-12 * norm_inf (g, w);
       for (int j = 0; ok && j < k; j++)   /* dependent columns: start again */
-        ok = fabs (a[j * k + j]) > 1e-12 * norm_inf (g, w);
+        ok = fabs (a[j * k + j]) > scale;
       if (ok)
         ok = !gsl_linalg_QR_lssolve (&av.matrix, &tv.vector, &bv.vector, &gv.vector,
                                      &rv.vector);
@@ -490,7 +493,12 @@ chord (aj_cont *c, state *s, const double zp[], const double normal[], double to
       double step = norm_inf (c->dz, w);
       if (!isfinite (step) || (it == 0 && step > CHORD_RATE * last))
         return 1;
-      if (step <= tol * (1 - CHORD_RATE))   /* the error left: below tol */
+      /* the chord step from here below tol by the margin a contraction of
+         CHORD_RATE would leave for the rest: an estimate (measured, the
+         true Newton correction at the accepted points: above tol at 1 of
+         652 in the default diagram, 2.8 tol, and at 9 of 2943 in t-cont,
+         at most 32 tol; before the mixing 1 and 7, 1.2 and 3.8e3 tol) */
+      if (step <= tol * (1 - CHORD_RATE))
         {
           for (size_t i = 0; i < w; i++)
             s->z[i] -= c->dz[i];
@@ -547,6 +555,7 @@ correct_n (aj_cont *c, state *s, const double zp[], const double normal[], int m
         {
           /* the factorisation, a step of at most tol away, serves the tangent */
           c->lu_fresh = 1;
+          c->lu_w = w;
           memcpy (c->lu_normal, normal, w * sizeof *normal);
           return AJ_OK;
         }
@@ -574,7 +583,7 @@ tangent (aj_cont *c, state *s, const double prev[])
   c->rhs[m] = 1;
   int sign, status;
   gsl_matrix_view a = gsl_matrix_view_array (c->a, w, w);
-  if (c->lu_fresh && memcmp (c->lu_normal, prev, w * sizeof *prev) == 0)
+  if (c->lu_fresh && c->lu_w == w && memcmp (c->lu_normal, prev, w * sizeof *prev) == 0)
     {
       gsl_permutation perm = { w, c->perm->data };
       gsl_vector_view b = gsl_vector_view_array (c->rhs, w), x = gsl_vector_view_array (s->t, w);
@@ -1122,24 +1131,29 @@ static int
 advance (aj_cont *c, state *a, state *b, double *ds, int *grew, int *end)
 {
   *end = -1;
+  int grown = 0;                /* in any attempt: A has the new size */
   for (;;)
     {
       int status = step (c, a, *ds, b);
-      if (!status && (status = grow (c, a, b, grew)))
-        return status;
+      if (!status)
+        status = grow (c, a, b, grew);
+      grown |= *grew;
       if (!status && *grew)
         status = tangent (c, b, a->t);
       if (!status && !turn_ok (a, b))
         status = AJ_ENOBALANCE;   /* too sharp a turn */
+      /* a smaller step, from A as it is (grown or not) */
       if (status == AJ_ENOBALANCE || status == GSL_EDOM)
         {
           if ((*ds /= 2) < c->o.ds_min)
             {
               *end = AJ_BRANCH_STALLS;
+              *grew = grown;
               return AJ_OK;
             }
           continue;
         }
+      *grew = grown;
       if (status)
         return status;
       if (top2 (b->z, b->h) > c->acc / 2)

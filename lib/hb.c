@@ -1064,7 +1064,8 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
   size_t k = first_steps (hb);
   double m0[4], m1[4], m2[4], l0 = 0, l1, l2, td0[2], td1[2], td2[2], e1[4] = { 0 };
   int status = monodromy (hb, k, m1, &l1), passes = 1;
-  trace_det (m1, l1, td1);
+  if (status == AJ_OK)
+    trace_det (m1, l1, td1);
   for (; status == AJ_OK;)
     {
       if ((status = monodromy (hb, 2 * k, m2, &l2)))

@@ -112,7 +112,8 @@ shoot2 (double f, const double y0[2], orbit2 *o)
      the truncation takes over: 1e-4 left 6.6e-8 in the multipliers
      (against continuation's), 3e-4 5.5e-6, 3e-5 2.7e-8. */
   double j1[4], j2[4];
-  if (!status && !(status = map_jacobian (s, f, y, 3e-5, j1)) && !(status = map_jacobian (s, f, y, 6e-5, j2)))
+  if (!status && !(status = map_jacobian (s, f, y, 3e-5, j1))
+      && !(status = map_jacobian (s, f, y, 6e-5, j2)))
     for (int i = 0; i < 4; i++)
       jac[i] = (4 * j1[i] - j2[i]) / 3;
   enum { N = 4096 };
@@ -397,7 +398,8 @@ main (void)
      distances: 1.6e-6 from 5e-4 and 1e-3 (measured), so 2.6e-9 from
      these; the multipliers' (3e-8, above) over the slope of mu in f
      (about 45: from +1 to -1 between the two PDs) adds 1e-9, and the
-     reference's own noise (above) 1.2e-9; 2e-8 holds them all.  (AUTO-07p's location, 13.64214978, is 7e-8 below: see
+     reference's own noise (above) 1.2e-9; 2e-8 holds them all.
+     (AUTO-07p's location, 13.64214978, is 7e-8 below: see
      peer-auto.sh.) */
   const aj_cont_point *pd5 = NULL;
   for (size_t i = b5->first; i < b5->first + b5->count; i++)
