@@ -1194,6 +1194,33 @@ events_between (aj_cont *c, const state *a, const state *b, double ds, struct ev
   return AJ_OK;
 }
 
+/* The point where the branch from A to B (the same size; u crosses BOUND
+   between them) meets u = BOUND: Newton at u = BOUND from the
+   interpolation between them by u, its tangent and orbit; *Q its
+   fraction of the step.  The range's end needs no bracket: u is the
+   unknown that Newton fixes (bracketing it to LOCATE_TOL, as the events,
+   took 33 factorisations at up to 128 harmonics, measured). */
+static int
+at_bound (aj_cont *c, const state *a, const state *b, double bound, state *e, double *q)
+{
+  size_t w = 2 * a->h + 2;
+  double ua = a->z[w - 1], ub = b->z[w - 1];
+  if (b->h != a->h || !(ua != ub))
+    AJ_FAIL (AJ_ENOBALANCE);
+  *q = fmin (1, fmax (0, (bound - ua) / (ub - ua)));
+  double zp[ZMAX], en[ZMAX] = { 0 };
+  for (size_t i = 0; i < w; i++)
+    zp[i] = a->z[i] + *q * (b->z[i] - a->z[i]);
+  zp[w - 1] = bound, en[w - 1] = 1;
+  *e = *a;
+  int status = correct_n (c, e, zp, en, 4 * MAX_CORRECT + 1);
+  if (!status)
+    status = tangent (c, e, a->t);
+  if (!status)
+    status = measure (c, e);
+  return status;
+}
+
 /* B at the range's end when the step from A (DS) crossed it: *AT its
    arclength (INFINITY when it did not). */
 static int
@@ -1206,7 +1233,12 @@ range_end (aj_cont *c, const state *a, state *b, double ds, double *at)
   state *e = malloc (sizeof *e);
   if (e == NULL)
     AJ_FAIL (GSL_ENOMEM);
-  int status = locate (c, a, b, ds, -1, bound, e, at);
+  double q;
+  int status = at_bound (c, a, b, bound, e, &q);
+  if (status == AJ_OK)
+    *at = q * ds;
+  else
+    status = locate (c, a, b, ds, -1, bound, e, at);
   if (status == AJ_OK)
     *b = *e;
   free (e);
