@@ -760,12 +760,25 @@ locate (aj_cont *c, const state *a, const state *b, double ds, int test, double 
   *lo = *a, *hi = *b;
   double s_lo = 0, s_hi = ds;
   double f_lo = test_value (lo, test, bound, a), f_hi = test_value (hi, test, bound, a);
-  int side = 0, status = AJ_OK;
+  int side = 0, status = AJ_OK, past = 0;
   for (int it = 0; it < 200 && s_hi - s_lo > LOCATE_TOL; it++)
     {
       double wdt = s_hi - s_lo, x = (s_lo * f_hi - s_hi * f_lo) / (f_hi - f_lo);
-      if (!(x >= s_lo + 0.01 * wdt && x <= s_hi - 0.01 * wdt))
+      /* An estimate within 1% of an end is probed as far again from that
+         end (past the root, if the estimate is good: the bracket then
+         closes on it from the other side); bisecting there instead, as
+         before, took the bracket from 0.05 to 1e-11 in 33 probes, the
+         estimates all within 0.3% of the end (traced).  After such a
+         probe that stayed on the end's side, one bisection. */
+      int near = past == 0 && x >= s_lo && x <= s_hi
+                 && (x < s_lo + 0.01 * wdt || x > s_hi - 0.01 * wdt);
+      if (near)
+        x = x > s_lo + 0.5 * wdt ? s_hi - fmax (2 * (s_hi - x), 0.5 * LOCATE_TOL)
+                                 : s_lo + fmax (2 * (x - s_lo), 0.5 * LOCATE_TOL);
+      else if (!(x >= s_lo + 0.01 * wdt && x <= s_hi - 0.01 * wdt))
         x = s_lo + 0.5 * wdt;
+      int toward_hi = near && x > s_lo + 0.5 * wdt;
+      past = 0;
       status = probe (c, lo, x - s_lo, test, 0, s);
       if (status)
         {
@@ -774,7 +787,10 @@ locate (aj_cont *c, const state *a, const state *b, double ds, int test, double 
             break;
         }
       double fx = test_value (s, test, bound, a);
-      if ((fx < 0) == (f_lo < 0))
+      int to_lo = (fx < 0) == (f_lo < 0);
+      if (near)
+        past = to_lo != toward_hi;   /* it stayed on the end's side */
+      if (to_lo)
         {
           *lo = *s, s_lo = x, f_lo = fx;
           if (side == -1)
