@@ -739,6 +739,22 @@ probe (aj_cont *c, const state *from, double ds, int test, int always, state *s)
   return status;
 }
 
+/* E: Newton at u = BOUND from the point a fraction Q of the way from LO
+   to HI (the same size), and its tangent (oriented along PREV). */
+static int
+newton_at_bound (aj_cont *c, const state *lo, const state *hi, double q, double bound,
+                 const double prev[], state *e)
+{
+  size_t w = 2 * lo->h + 2;
+  double zp[ZMAX], en[ZMAX] = { 0 };
+  for (size_t i = 0; i < w; i++)
+    zp[i] = lo->z[i] + q * (hi->z[i] - lo->z[i]);
+  zp[w - 1] = bound, en[w - 1] = 1;
+  *e = *lo;
+  int status = correct_n (c, e, zp, en, 4 * MAX_CORRECT + 1);
+  return status ? status : tangent (c, e, prev);
+}
+
 /* Where TEST (or u - BOUND) changes sign between A (arclength 0) and B
    (DS): S there, measured; *AT its arclength from A.  Regula falsi with
    the Illinois rule on a bracket [lo, hi] whose ends are points on the
@@ -820,16 +836,8 @@ locate (aj_cont *c, const state *a, const state *b, double ds, int test, double 
   size_t w = 2 * lo->h + 2;
   if (test < 0)
     {
-      /* the range's end exactly: Newton at u = BOUND from the interpolation */
-      double zp[ZMAX], e[ZMAX] = { 0 };
-      for (size_t i = 0; i < w; i++)
-        zp[i] = lo->z[i] + q * (hi->z[i] - lo->z[i]);
-      zp[w - 1] = bound, e[w - 1] = 1;
-      *s = *lo;
-      status = correct_n (c, s, zp, e, 4 * MAX_CORRECT + 1);
-      if (!status)
-        status = tangent (c, s, a->t);
-      if (status)
+      /* the range's end exactly */
+      if ((status = newton_at_bound (c, lo, hi, q, bound, a->t, s)))
         *s = *lo, s_hi = INFINITY;   /* fails below */
     }
   else if (test == TEST_BP || probe (c, lo, *at - s_lo, test, 0, s) != AJ_OK)
@@ -1224,14 +1232,7 @@ at_bound (aj_cont *c, const state *a, const state *b, double bound, state *e, do
   if (b->h != a->h || !(ua != ub))
     AJ_FAIL (AJ_ENOBALANCE);
   *q = fmin (1, fmax (0, (bound - ua) / (ub - ua)));
-  double zp[ZMAX], en[ZMAX] = { 0 };
-  for (size_t i = 0; i < w; i++)
-    zp[i] = a->z[i] + *q * (b->z[i] - a->z[i]);
-  zp[w - 1] = bound, en[w - 1] = 1;
-  *e = *a;
-  int status = correct_n (c, e, zp, en, 4 * MAX_CORRECT + 1);
-  if (!status)
-    status = tangent (c, e, a->t);
+  int status = newton_at_bound (c, a, b, *q, bound, a->t, e);
   if (!status)
     status = measure (c, e);
   return status;
@@ -1249,7 +1250,7 @@ range_end (aj_cont *c, const state *a, state *b, double ds, double *at)
   state *e = malloc (sizeof *e);
   if (e == NULL)
     AJ_FAIL (GSL_ENOMEM);
-  double q;
+  double q = NAN;
   int status = at_bound (c, a, b, bound, e, &q);
   if (status == AJ_OK)
     *at = q * ds;
