@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_odeiv2.h>
 #include "internal.h"
 #include "sim.h"
@@ -30,7 +31,6 @@ typedef struct
 {
   size_t dim;
   double jac[MAXDIM * MAXDIM], dfdt[MAXDIM], lu[MAXDIM * MAXDIM];
-  double inv[MAXDIM];           /* 1 / the pivots: solve () multiplies */
   double w2[4];                 /* 2 x 2: W's inverse itself */
   size_t perm[MAXDIM];
 } ros_state;
@@ -46,20 +46,19 @@ ros_alloc (size_t dim)
   return st;
 }
 
-/* LU with partial pivoting of W = I - g J into st->lu (2 x 2: its
-   inverse); GSL_FAILURE when W is singular (the driver then retries a
-   shorter step). */
+/* W = I - g J factored: 2 x 2 (the model's own system) by its inverse,
+   larger (its variational system) by GSL's LU into st->lu; GSL_FAILURE
+   when W is singular (the driver then retries a shorter step). */
 static int
 factor (ros_state *st, double g)
 {
   size_t n = st->dim;
-  double *a = st->lu;
   if (n == 2)
     {
-      /* the model's own system: the inverse by its cofactors (W = I - g J
-         has det = (1 - g J00)(1 - g J11) - g^2 J01 J10; for the model
-         J00 = 0, J01 = 1 and J10, J11 < 0 on a stable joint, so det >= 1
-         with no cancellation) */
+      /* the inverse by its cofactors (W = I - g J has det = (1 - g J00)
+         (1 - g J11) - g^2 J01 J10; for the model J00 = 0, J01 = 1 and
+         J10, J11 < 0 on a stable joint, so det >= 1 with no
+         cancellation) */
       double w00 = 1 - g * st->jac[0], w01 = -g * st->jac[1];
       double w10 = -g * st->jac[2], w11 = 1 - g * st->jac[3];
       double det = w00 * w11 - w01 * w10;
@@ -71,39 +70,23 @@ factor (ros_state *st, double g)
     }
   for (size_t i = 0; i < n; i++)
     for (size_t j = 0; j < n; j++)
-      a[i * n + j] = (i == j) - g * st->jac[i * n + j];
+      st->lu[i * n + j] = (i == j) - g * st->jac[i * n + j];
+  gsl_matrix_view a = gsl_matrix_view_array (st->lu, n, n);
+  gsl_permutation perm = { n, st->perm };
+  int sign;
+  if (gsl_linalg_LU_decomp (&a.matrix, &perm, &sign))
+    return GSL_FAILURE;
   for (size_t k = 0; k < n; k++)
-    {
-      size_t p = k;
-      for (size_t i = k + 1; i < n; i++)
-        if (fabs (a[i * n + k]) > fabs (a[p * n + k]))
-          p = i;
-      st->perm[k] = p;
-      if (!(a[p * n + k] != 0 && isfinite (a[p * n + k])))
-        return GSL_FAILURE;
-      st->inv[k] = 1 / a[p * n + k];
-      if (p != k)
-        for (size_t j = 0; j < n; j++)
-          {
-            double tmp = a[k * n + j];
-            a[k * n + j] = a[p * n + j], a[p * n + j] = tmp;
-          }
-      for (size_t i = k + 1; i < n; i++)
-        {
-          double m = a[i * n + k] *= st->inv[k];
-          for (size_t j = k + 1; j < n; j++)
-            a[i * n + j] -= m * a[k * n + j];
-        }
-    }
+    if (!(st->lu[k * n + k] != 0 && isfinite (st->lu[k * n + k])))
+      return GSL_FAILURE;
   return GSL_SUCCESS;
 }
 
 /* x = W^-1 x, W factored. */
 static void
-solve (const ros_state *st, double x[])
+solve (ros_state *st, double x[])
 {
   size_t n = st->dim;
-  const double *a = st->lu;
   if (n == 2)
     {
       double x0 = x[0], x1 = x[1];
@@ -111,20 +94,10 @@ solve (const ros_state *st, double x[])
       x[1] = st->w2[2] * x0 + st->w2[3] * x1;
       return;
     }
-  for (size_t k = 0; k < n; k++)
-    {
-      size_t p = st->perm[k];
-      double tmp = x[k];
-      x[k] = x[p], x[p] = tmp;
-      for (size_t i = k + 1; i < n; i++)
-        x[i] -= a[i * n + k] * x[k];
-    }
-  for (size_t k = n; k-- > 0;)
-    {
-      for (size_t j = k + 1; j < n; j++)
-        x[k] -= a[k * n + j] * x[j];
-      x[k] *= st->inv[k];
-    }
+  gsl_matrix_view a = gsl_matrix_view_array (st->lu, n, n);
+  gsl_permutation perm = { n, st->perm };
+  gsl_vector_view xv = gsl_vector_view_array (x, n);
+  gsl_linalg_LU_svx (&a.matrix, &perm, &xv.vector);
 }
 
 /* A Rosenbrock method's tableau (KPP's layout).  Stage i:
