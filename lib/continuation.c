@@ -1050,16 +1050,17 @@ odd_part (const state *s)
   return r;
 }
 
-/* B's top harmonics are above the accuracy, and the workspace has more. */
+
+/* B's top harmonics are above the accuracy. */
 static int
-needs_harmonics (const aj_cont *c, const state *b)
+beyond_accuracy (const aj_cont *c, const state *b)
 {
-  return top2 (b->z, b->h) > c->acc / 2 && b->h < c->hmax;
+  return top2 (b->z, b->h) > c->acc / 2;
 }
 
-/* A step from A of DS into B: corrected, and its tangent unless it needs
-   more harmonics (grow computes it at the size it grows to: a
-   factorisation fewer). */
+/* A step from A of DS into B: corrected, and its tangent if it is within
+   the accuracy (else grow computes it at the size it grows to, or, at
+   the workspace's size, the branch ends there: a factorisation fewer). */
 static int
 step (aj_cont *c, const state *a, double ds, state *b)
 {
@@ -1069,7 +1070,7 @@ step (aj_cont *c, const state *a, double ds, state *b)
     zp[i] = a->z[i] + ds * a->t[i];
   b->h = a->h, b->n = a->n;
   int status = correct (c, b, zp, a->t);
-  if (!status && !needs_harmonics (c, b))   /* else grow's, at its size */
+  if (!status && !beyond_accuracy (c, b))
     status = tangent (c, b, a->t);
   return status;
 }
@@ -1079,6 +1080,13 @@ static int
 turn_ok (const state *a, const state *b)
 {
   return acos (fmin (1, dot (a->t, b->t, 2 * a->h + 2))) <= MAX_ANGLE;
+}
+
+/* B's top harmonics are above the accuracy, and the workspace has more. */
+static int
+needs_harmonics (const aj_cont *c, const state *b)
+{
+  return beyond_accuracy (c, b) && b->h < c->hmax;
 }
 
 /* The point ST with more harmonics, if its top ones need them; A (the
@@ -1162,6 +1170,13 @@ advance (aj_cont *c, state *a, state *b, double *ds, int *grew, int *end)
       if (!status)
         status = grow (c, a, b, grew);
       grown |= *grew;
+      if (!status && beyond_accuracy (c, b))
+        {
+          /* at the workspace's size: no tangent, no turn to check */
+          *end = AJ_BRANCH_HARMONICS;
+          *grew = grown;
+          return AJ_OK;
+        }
       if (!status && *grew)
         status = tangent (c, b, a->t);
       if (!status && !turn_ok (a, b))
@@ -1180,11 +1195,6 @@ advance (aj_cont *c, state *a, state *b, double *ds, int *grew, int *end)
       *grew = grown;
       if (status)
         return status;
-      if (top2 (b->z, b->h) > c->acc / 2)
-        {
-          *end = AJ_BRANCH_HARMONICS;   /* b is not within the accuracy */
-          return AJ_OK;
-        }
       c->coarse = !(a->st.floquet_max <= COARSE_MULTIPLIER);
       status = measure (c, b);
       c->coarse = 0;
@@ -1400,7 +1410,7 @@ natural (aj_cont *c, state *s)
         status = tangent (c, s, e);
       if (status)
         return status;
-      if (!(top2 (s->z, s->h) > c->acc / 2))
+      if (!beyond_accuracy (c, s))
         return AJ_OK;
       if (s->h >= c->hmax)
         AJ_FAIL (AJ_ENOBALANCE);   /* not within the accuracy */
