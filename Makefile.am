@@ -11,10 +11,10 @@ lib_libasymjoint_la_SOURCES = \
 	lib/internal.h lib/drive.h lib/spectrum.h \
 	lib/status.c lib/params.c lib/dimensional.c lib/drive.c lib/model.c lib/equilibrium.c \
 	lib/linear.c lib/step.c lib/spectrum.c lib/response.c \
-	lib/sim.h lib/simulate.c lib/rosenbrock.c lib/steady.c lib/hb.c lib/relax.c lib/window.h lib/window.c lib/point.c lib/continuation.c \
+	lib/sim.h lib/simulate.c lib/rosenbrock.c lib/steady.c lib/hb.c lib/relax.c lib/window.h lib/window.c lib/point.c lib/lu.h lib/lu.c lib/continuation.c \
 	lib/axis.c lib/map.c
 lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
-lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
+lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) $(LAPACK_LIBS) -lm
 lib_libasymjoint_la_LDFLAGS = -version-info 0:0:0 -no-undefined $(OPENMP_CFLAGS) \
 	-export-symbols-regex '^aj_[a-z]'
 pkgconfig_DATA = asymjoint.pc
@@ -50,7 +50,7 @@ tests_libtap_a_SOURCES = tests/tap.c tests/tap.h tests/multipliers.h
 TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
-	tests/t-relax tests/t-map tests/t-shooting tests/t-hb tests/t-cont tests/t-dimless tests/t-step tests/t-window \
+	tests/t-relax tests/t-map tests/t-shooting tests/t-hb tests/t-cont tests/t-dimless tests/t-step tests/t-window tests/t-lu \
 	tests/t-point tests/t-physical tests/t-spin
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
@@ -72,6 +72,9 @@ tests_t_cont_LDADD = $(TEST_LDADD)
 tests_t_dimless_LDADD = $(TEST_LDADD)
 tests_t_spin_LDADD = $(TEST_LDADD)
 # the window's aj__ functions are not exported: the test compiles its own
+tests_t_lu_SOURCES = tests/t-lu.c lib/lu.c lib/lu.h lib/status.c
+tests_t_lu_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
+tests_t_lu_LDADD = tests/libtap.a $(GSL_LIBS) $(LAPACK_LIBS) -lm $(OPENMP_CFLAGS)
 tests_t_window_SOURCES = tests/t-window.c lib/window.c lib/window.h
 tests_t_window_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 tests_t_window_LDADD = tests/libtap.a $(OPENMP_CFLAGS)

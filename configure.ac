@@ -58,6 +58,22 @@ AM_CONDITIONAL([FUZZING], [test "x$enable_fuzzing" = xyes])
 
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
   [AC_MSG_ERROR([GSL >= 2.5 not found: on Debian, apt-get install libgsl-dev])])
+# LAPACK (through LAPACKE) for the continuation's large LU factorisations
+# (lib/lu.c: from 64 rows on; GSL's LU below and without it).  Its speed
+# is the system's BLAS under it: on Debian, OpenBLAS's pthreads build.
+AC_ARG_WITH([lapack],
+  [AS_HELP_STRING([--with-lapack], [LAPACK (LAPACKE) for large LU factorisations (default: when found)])],
+  [], [with_lapack=check])
+LAPACK_LIBS=
+AS_IF([test "x$with_lapack" != xno],
+  [AC_CHECK_HEADER([lapacke.h],
+     [AC_CHECK_LIB([lapacke], [LAPACKE_dgetrf_work], [LAPACK_LIBS=-llapacke])])
+   AS_IF([test -n "$LAPACK_LIBS"],
+     [AC_DEFINE([HAVE_LAPACKE], [1], [LAPACK's LU through LAPACKE])],
+     [AS_IF([test "x$with_lapack" = xyes],
+        [AC_MSG_ERROR([--with-lapack: LAPACKE not found: on Debian, apt-get install liblapacke-dev libopenblas-pthread-dev])])])])
+AC_SUBST([LAPACK_LIBS])
+
 PKG_CHECK_MODULES([FFTW3], [fftw3 >= 3.3], [],
   [AC_MSG_ERROR([FFTW 3 not found: on Debian, apt-get install libfftw3-dev])])
 

@@ -31,6 +31,7 @@
 #include <omp.h>
 #endif
 #include "internal.h"
+#include "lu.h"
 #include "sim.h"
 
 #define ZMAX (2 * AJ_HB_MAX_HARMONICS + 2)
@@ -354,18 +355,11 @@ augmented (aj_cont *c, size_t h, size_t n, const double z[], const double normal
 static int
 lu_solve (aj_cont *c, size_t w, const double b[], double x[], int *sign)
 {
-  gsl_matrix_view a = gsl_matrix_view_array (c->a, w, w);
-  gsl_permutation perm = { w, c->perm->data };
-  gsl_vector_const_view bv = gsl_vector_const_view_array (b, w);
-  gsl_vector_view xv = gsl_vector_view_array (x, w);
-  int s;
-  if (gsl_linalg_LU_decomp (&a.matrix, &perm, &s))
-    AJ_FAIL (AJ_ENOBALANCE);
-  for (size_t i = 0; i < w; i++)
-    if (c->a[i * w + i] == 0)
-      AJ_FAIL (AJ_ENOBALANCE);   /* singular: no unique correction */
-  if (gsl_linalg_LU_solve (&a.matrix, &perm, &bv.vector, &xv.vector))
-    AJ_FAIL (AJ_ENOBALANCE);
+  int s, status;
+  /* (singular, a zero pivot: no unique correction) */
+  if ((status = aj__lu_decomp (c->a, w, c->perm->data, &s))
+      || (status = aj__lu_solve (c->a, w, c->perm->data, b, x)))
+    return status;
   if (sign)
     *sign = s;
   return AJ_OK;
@@ -473,9 +467,6 @@ chord (aj_cont *c, state *s, const double zp[], const double normal[], double to
        double *lu, size_t *perm_data, double last)
 {
   size_t m = 2 * s->h + 1, w = m + 1;
-  gsl_matrix_view k = gsl_matrix_view_array (lu, w, w);
-  gsl_permutation perm = { w, perm_data };
-  gsl_vector_view b = gsl_vector_view_array (c->rhs, w), x = gsl_vector_view_array (c->dz, w);
   mixing *mx = &c->mixing;
   mx->k = -1;
   double best = INFINITY;
@@ -488,7 +479,7 @@ chord (aj_cont *c, state *s, const double zp[], const double normal[], double to
       for (size_t i = 0; i < w; i++)
         off += normal[i] * (s->z[i] - zp[i]);
       c->rhs[m] = off;
-      if (gsl_linalg_LU_solve (&k.matrix, &perm, &b.vector, &x.vector))
+      if (aj__lu_solve (lu, w, perm_data, c->rhs, c->dz))
         return 1;
       double step = norm_inf (c->dz, w);
       if (!isfinite (step) || (it == 0 && step > CHORD_RATE * last))
@@ -582,13 +573,10 @@ tangent (aj_cont *c, state *s, const double prev[])
   memset (c->rhs, 0, w * sizeof *c->rhs);
   c->rhs[m] = 1;
   int sign, status;
-  gsl_matrix_view a = gsl_matrix_view_array (c->a, w, w);
   if (c->lu_fresh && c->lu_w == w && memcmp (c->lu_normal, prev, w * sizeof *prev) == 0)
     {
-      gsl_permutation perm = { w, c->perm->data };
-      gsl_vector_view b = gsl_vector_view_array (c->rhs, w), x = gsl_vector_view_array (s->t, w);
-      if (gsl_linalg_LU_solve (&a.matrix, &perm, &b.vector, &x.vector))
-        AJ_FAIL (AJ_ENOBALANCE);
+      if ((status = aj__lu_solve (c->a, w, c->perm->data, c->rhs, s->t)))
+        return status;
       sign = c->lu_sign;
     }
   else if ((status = augmented (c, s->h, s->n, s->z, prev))
@@ -599,8 +587,8 @@ tangent (aj_cont *c, state *s, const double prev[])
     s->t[i] /= len;
   /* det [R_x R_u; t'] has the sign of det [R_x R_u; prev'] (both are the
      cofactor vector, parallel to t, dotted with a vector along t) */
-  s->bp_sign = gsl_linalg_LU_sgndet (&a.matrix, sign);
-  s->bp_lndet = gsl_linalg_LU_lndet (&a.matrix);
+  s->bp_sign = aj__lu_sgndet (c->a, w, sign);
+  s->bp_lndet = aj__lu_lndet (c->a, w);
   memcpy (c->keep, c->a, w * w * sizeof *c->a);
   memcpy (c->keep_perm, c->perm->data, w * sizeof *c->keep_perm);
   c->keep_w = w;

@@ -1,12 +1,13 @@
 /* hb.c: the periodic orbit by harmonic balance.  theta(tau), tau = w t +
    phase, is a truncated Fourier series (for continuation's period-q
-   orbits, tau = (w t + phase) / q, the drive at q tau); the residual J theta'' - T is
-   taken by alternating frequency-time (FFTW, plans made once per
-   workspace) with the model's own torque at the samples, and solved by
-   Newton with GSL's LU on the analytic Jacobian (the Galerkin projection
-   of the model's dT/dtheta, dT/domega at the samples), from the linear
-   solution or a given series; the harmonics grow until the top ones and the time-domain
-   residual are below the accuracy asked for.  Stability from the Floquet
+   orbits, tau = (w t + phase) / q, the drive at q tau); the residual
+   J theta'' - T is taken by alternating frequency-time (FFTW, plans made
+   once per workspace) with the model's own torque at the samples, and
+   solved by Newton with lu.c's LU (GSL's; LAPACK's for long series) on
+   the analytic Jacobian (the Galerkin projection of the model's
+   dT/dtheta, dT/domega at the samples), from the linear solution or a
+   given series; the harmonics grow until the top ones and the
+   time-domain residual are below the accuracy asked for.  Stability from the Floquet
    multipliers: the variational equation integrated along the series by a
    fourth-order Magnus method. */
 #include <config.h>
@@ -17,9 +18,8 @@
 #include <fftw3.h>
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_permutation.h>
 #include "internal.h"
+#include "lu.h"
 #include "drive.h"
 #include "sim.h"
 #include "spectrum.h"
@@ -544,17 +544,15 @@ newton (aj_hb *hb, const aj_hb_options *o, double acc, double tol, unsigned *ste
   double tres, tres_t;
   evaluate (hb, hb->x, hb->r, hb->jac, &tres);
   double rnorm = vec_norm (hb->r, m);
-  gsl_matrix_view a = gsl_matrix_view_array (hb->jac, m, m);
-  gsl_permutation perm = { m, hb->perm };
-  gsl_vector_view rv = gsl_vector_view_array (hb->r, m), dv = gsl_vector_view_array (hb->dx, m);
   int converged = 0;
   for (unsigned it = 0; it < o->max_newton && !converged; it++)
     {
       if (hb->budget && hb->evals > hb->budget)
         AJ_FAIL (AJ_ENOBALANCE);
-      int sign;
-      if (gsl_linalg_LU_decomp (&a.matrix, &perm, &sign) || gsl_linalg_LU_solve (&a.matrix, &perm, &rv.vector, &dv.vector))
-        AJ_FAIL (AJ_ENOBALANCE);
+      int sign, status;
+      if ((status = aj__lu_decomp (hb->jac, m, hb->perm, &sign))
+          || (status = aj__lu_solve (hb->jac, m, hb->perm, hb->r, hb->dx)))
+        return status;
       double step = series_norm (hb->dx, h);
       if (!isfinite (step))
         AJ_FAIL (AJ_ENOBALANCE);
@@ -632,12 +630,10 @@ aliasing (aj_hb *hb, double *change)
   set_size (hb, h, 2 * n);
   evaluate_known (hb, hb->x, hb->r, NULL, NULL, hb->accel);
   set_size (hb, h, n);
-  gsl_matrix_view a = gsl_matrix_view_array (hb->jac, m, m);
-  gsl_permutation perm = { m, hb->perm };
-  gsl_vector_view rv = gsl_vector_view_array (hb->r, m), dv = gsl_vector_view_array (hb->dx, m);
-  int sign;
-  if (gsl_linalg_LU_decomp (&a.matrix, &perm, &sign) || gsl_linalg_LU_solve (&a.matrix, &perm, &rv.vector, &dv.vector))
-    AJ_FAIL (AJ_ENOBALANCE);
+  int sign, status;
+  if ((status = aj__lu_decomp (hb->jac, m, hb->perm, &sign))
+      || (status = aj__lu_solve (hb->jac, m, hb->perm, hb->r, hb->dx)))
+    return status;
   *change = series_norm (hb->dx, h);
   return AJ_OK;
 }
