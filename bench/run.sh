@@ -41,6 +41,13 @@ now () { date +%s.%N; }
 
 echo "# asymjoint benchmark: $(nproc) cores, $(uname -m), N = $N, accuracy $ACC deg, every other setting the default a user gets"
 echo "# $(${bin}aj-map --version)"
+# which LAPACK (and so which BLAS variant) the large LU factorisations use
+lapack=$(ldd "$(command -v "${bin}aj-sweep")" 2> /dev/null | awk '$1 ~ /^liblapack\.so/ { print $3 }')
+if [ -n "$lapack" ]; then
+  echo "# LU from 40 rows: LAPACK, $(readlink -f "$lapack")"
+else
+  echo "# LU from 40 rows: GSL (the build has no LAPACK)"
+fi
 # the tolerance of each method's own reference run is rtol 1e-12 (hb: the
 # accuracy 1e-12 rad through the same option)
 printf '%-8s %-20s %7s %9s %9s %10s %11s %8s %6s %6s\n' workload method wall_s points/s evals/pt periods/pt max_err_deg over_1e-3 other failed
