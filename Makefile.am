@@ -14,7 +14,7 @@ lib_libasymjoint_la_SOURCES = \
 	lib/sim.h lib/simulate.c lib/rosenbrock.c lib/steady.c lib/hb.c lib/relax.c lib/window.h lib/window.c lib/point.c lib/lu.h lib/lu.c lib/continuation.c \
 	lib/axis.c lib/map.c
 lib_libasymjoint_la_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
-lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) $(LAPACK_LIBS) -lm
+lib_libasymjoint_la_LIBADD = $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_libasymjoint_la_LDFLAGS = -version-info 0:0:0 -no-undefined $(OPENMP_CFLAGS) \
 	-export-symbols-regex '^aj_[a-z]'
 pkgconfig_DATA = asymjoint.pc
@@ -74,7 +74,7 @@ tests_t_spin_LDADD = $(TEST_LDADD)
 # the window's aj__ functions are not exported: the test compiles its own
 tests_t_lu_SOURCES = tests/t-lu.c lib/lu.c lib/lu.h lib/status.c
 tests_t_lu_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
-tests_t_lu_LDADD = tests/libtap.a $(GSL_LIBS) $(LAPACK_LIBS) -lm $(OPENMP_CFLAGS)
+tests_t_lu_LDADD = tests/libtap.a $(GSL_LIBS) -lm $(OPENMP_CFLAGS)
 tests_t_window_SOURCES = tests/t-window.c lib/window.c lib/window.h
 tests_t_window_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
 tests_t_window_LDADD = tests/libtap.a $(OPENMP_CFLAGS)

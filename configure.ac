@@ -59,20 +59,27 @@ AM_CONDITIONAL([FUZZING], [test "x$enable_fuzzing" = xyes])
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
   [AC_MSG_ERROR([GSL >= 2.5 not found: on Debian, apt-get install libgsl-dev])])
 # LAPACK (through LAPACKE) for the continuation's large LU factorisations
-# (lib/lu.c: from 64 rows on; GSL's LU below and without it).  Its speed
-# is the system's BLAS under it: on Debian, OpenBLAS's pthreads build.
+# (lib/lu.c: from 40 rows on; GSL's LU below and without it).  Its speed
+# is the system's BLAS under it: on Debian, OpenBLAS's OpenMP build.  The
+# library loads it (dlopen, by its soname) at the first factorisation
+# that needs it, so the header and the soname are what is needed here.
 AC_ARG_WITH([lapack],
   [AS_HELP_STRING([--with-lapack], [LAPACK (LAPACKE) for large LU factorisations (default: when found)])],
   [], [with_lapack=check])
-LAPACK_LIBS=
+lapacke_soname=
 AS_IF([test "x$with_lapack" != xno],
   [AC_CHECK_HEADER([lapacke.h],
-     [AC_CHECK_LIB([lapacke], [LAPACKE_dgetrf_work], [LAPACK_LIBS=-llapacke])])
-   AS_IF([test -n "$LAPACK_LIBS"],
-     [AC_DEFINE([HAVE_LAPACKE], [1], [LAPACK's LU through LAPACKE])],
+     [AC_CHECK_LIB([lapacke], [LAPACKE_dgetrf_work],
+        [AC_MSG_CHECKING([for LAPACKE's soname])
+         lapacke_so=`$CC -print-file-name=liblapacke.so`
+         lapacke_soname=`objdump -p "$lapacke_so" 2> /dev/null | awk '$1 == "SONAME" { print $2 }'`
+         AC_MSG_RESULT([${lapacke_soname:-not found}])])])
+   AS_IF([test -n "$lapacke_soname"],
+     [AC_SEARCH_LIBS([dlopen], [dl])
+      AC_DEFINE([HAVE_LAPACKE], [1], [LAPACK's LU through LAPACKE, loaded when first needed])
+      AC_DEFINE_UNQUOTED([AJ_LAPACKE_SONAME], ["$lapacke_soname"], [LAPACKE's shared library])],
      [AS_IF([test "x$with_lapack" = xyes],
-        [AC_MSG_ERROR([--with-lapack: LAPACKE not found: on Debian, apt-get install liblapacke-dev libopenblas-pthread-dev])])])])
-AC_SUBST([LAPACK_LIBS])
+        [AC_MSG_ERROR([--with-lapack: LAPACKE not found: on Debian, apt-get install liblapacke-dev libopenblas-openmp-dev])])])])
 
 PKG_CHECK_MODULES([FFTW3], [fftw3 >= 3.3], [],
   [AC_MSG_ERROR([FFTW 3 not found: on Debian, apt-get install libfftw3-dev])])

@@ -42,11 +42,14 @@ now () { date +%s.%N; }
 echo "# asymjoint benchmark: $(nproc) cores, $(uname -m), N = $N, accuracy $ACC deg, every other setting the default a user gets"
 echo "# $(${bin}aj-map --version)"
 # which LAPACK (and so which BLAS variant) the large LU factorisations use
-lapack=$(ldd "$(command -v "${bin}aj-sweep")" 2> /dev/null | awk '$1 ~ /^liblapack\.so/ { print $3 }')
-if [ -n "$lapack" ]; then
+# (the library loads LAPACKE when it first needs it; config.h says whether
+# the build has it)
+config=${AJ_BIN:+$AJ_BIN/../}config.h
+lapack=$(/sbin/ldconfig -p 2> /dev/null | awk '$1 == "liblapack.so.3" { print $NF; exit }')
+if grep -q '^#define HAVE_LAPACKE 1' "$config" 2> /dev/null && [ -n "$lapack" ]; then
   echo "# LU from 40 rows: LAPACK, $(readlink -f "$lapack")"
 else
-  echo "# LU from 40 rows: GSL (the build has no LAPACK)"
+  echo "# LU from 40 rows: GSL (no LAPACKE in the build, or no LAPACK on the machine)"
 fi
 # the tolerance of each method's own reference run is rtol 1e-12 (hb: the
 # accuracy 1e-12 rad through the same option)

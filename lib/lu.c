@@ -36,21 +36,39 @@
 #include "lu.h"
 
 #ifdef HAVE_LAPACKE
+#include <dlfcn.h>
 #include <lapacke.h>
 
-/* OpenBLAS's controls, when it is the LAPACK (weak: absent otherwise). */
-extern void openblas_set_num_threads (int) __attribute__ ((weak));
-extern int openblas_get_parallel (void) __attribute__ ((weak));
-
+/* LAPACKE is loaded at the first factorisation that needs it, not with
+   the library: LAPACK on OpenBLAS (36 MB, and libgfortran) loaded with
+   every tool cost 7 ms and 3.4 MB a run (measured: aj-linear 10.5 ->
+   17.4 ms), where only continuation and long series use it. */
+typedef lapack_int (*getrf_fn) (int, lapack_int, lapack_int, double *, lapack_int,
+                                lapack_int *);
+typedef lapack_int (*getrs_fn) (int, char, lapack_int, lapack_int, const double *,
+                                lapack_int, const lapack_int *, double *, lapack_int);
+static getrf_fn lapack_getrf;
+static getrs_fn lapack_getrs;
 static int lapack_usable;
 static once_flag lapack_once = ONCE_FLAG_INIT;
 
 static void
 lapack_setup (void)
 {
-  if (openblas_get_parallel == NULL || openblas_set_num_threads == NULL)
+  void *lib = dlopen (AJ_LAPACKE_SONAME, RTLD_NOW | RTLD_LOCAL);
+  if (lib == NULL)
+    return;                     /* GSL at every size */
+  lapack_getrf = (getrf_fn) dlsym (lib, "LAPACKE_dgetrf_work");
+  lapack_getrs = (getrs_fn) dlsym (lib, "LAPACKE_dgetrs_work");
+  /* OpenBLAS's controls, when it is the LAPACK (found among LAPACKE's
+     dependencies) */
+  void (*set_threads) (int) = (void (*) (int)) dlsym (lib, "openblas_set_num_threads");
+  int (*parallel) (void) = (int (*) (void)) dlsym (lib, "openblas_get_parallel");
+  if (lapack_getrf == NULL || lapack_getrs == NULL)
+    return;
+  if (set_threads == NULL || parallel == NULL)
     lapack_usable = 1;          /* not OpenBLAS */
-  else if (openblas_get_parallel () != 0)
+  else if (parallel () != 0)
     {
       /* pthreads or OpenMP: safe from two threads.  One thread a call:
          the pthreads build from here on; the OpenMP build takes the
@@ -60,12 +78,13 @@ lapack_setup (void)
 #ifdef _OPENMP
       int threads = omp_get_max_threads ();
 #endif
-      openblas_set_num_threads (1);
+      set_threads (1);
 #ifdef _OPENMP
       omp_set_num_threads (threads);
 #endif
       lapack_usable = 1;
     }
+  /* (the library stays loaded: the factorisations go on using it) */
 }
 
 int
@@ -123,7 +142,7 @@ aj__lu_decomp (double *a, size_t n, size_t piv[], int *signum)
       lapack_int ip[AJ__LU_MAX], ln = (lapack_int) n;
       int saved;
       one_thread (&saved);
-      lapack_int info = LAPACKE_dgetrf_work (LAPACK_COL_MAJOR, ln, ln, a, ln, ip);
+      lapack_int info = lapack_getrf (LAPACK_COL_MAJOR, ln, ln, a, ln, ip);
       threads_back (saved);
       if (info < 0)
         AJ_FAIL (GSL_EINVAL);
@@ -164,7 +183,7 @@ aj__lu_solve (const double *lu, size_t n, const size_t piv[], const double b[], 
           x[i] = b[i];
       int saved;
       one_thread (&saved);
-      lapack_int info = LAPACKE_dgetrs_work (LAPACK_COL_MAJOR, 'T', ln, 1, lu, ln, ip, x, ln);
+      lapack_int info = lapack_getrs (LAPACK_COL_MAJOR, 'T', ln, 1, lu, ln, ip, x, ln);
       threads_back (saved);
       if (info)
         AJ_FAIL (GSL_EINVAL);
