@@ -16,14 +16,16 @@
    does, so the determinant is read the same way from either.
 
    LAPACK is used only where it gives the same bytes on any number of the
-   library's threads and is safe to call from two at once: OpenBLAS's
-   pthreads build, set to one thread a call (its own threads would split
-   the factorisation differently than a call from inside the library's
-   parallel sections), or a LAPACK that is not OpenBLAS (the reference
+   library's threads and is safe to call from two at once: OpenBLAS held
+   to one thread a call (its own threads would split a factorisation
+   made outside the library's parallel sections, and round differently:
+   measured), its pthreads build by its setter, its OpenMP build, which
+   takes the caller's OpenMP thread count at every call, by setting that
+   to 1 around the call; or a LAPACK that is not OpenBLAS (the reference
    one is sequential).  OpenBLAS's serial build takes no locks (measured:
-   different results from run to run when two threads call it), and its
-   OpenMP build follows the caller's OpenMP thread count; with either,
-   GSL factorises every size. */
+   different results from run to run when two threads call it): with it,
+   GSL factorises every size.  LAPACKE is loaded at the first call that
+   needs it (below). */
 #include <config.h>
 
 #include <math.h>
