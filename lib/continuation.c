@@ -776,12 +776,12 @@ locate (aj_cont *c, const state *a, const state *b, double ds, int test, double 
          probe that stayed on the end's side, one bisection. */
       int near = past == 0 && x >= s_lo && x <= s_hi
                  && (x < s_lo + 0.01 * wdt || x > s_hi - 0.01 * wdt);
+      int toward_hi = near && x > s_lo + 0.5 * wdt;
       if (near)
-        x = x > s_lo + 0.5 * wdt ? s_hi - fmax (2 * (s_hi - x), 0.5 * LOCATE_TOL)
-                                 : s_lo + fmax (2 * (x - s_lo), 0.5 * LOCATE_TOL);
+        x = toward_hi ? s_hi - fmax (2 * (s_hi - x), 0.5 * LOCATE_TOL)
+                      : s_lo + fmax (2 * (x - s_lo), 0.5 * LOCATE_TOL);
       else if (!(x >= s_lo + 0.01 * wdt && x <= s_hi - 0.01 * wdt))
         x = s_lo + 0.5 * wdt;
-      int toward_hi = near && x > s_lo + 0.5 * wdt;
       past = 0;
       status = probe (c, lo, x - s_lo, test, 0, s);
       if (status)
@@ -1037,7 +1037,6 @@ odd_part (const state *s)
     r = fmax (r, hypot (s->z[2 * k - 1], s->z[2 * k]));
   return r;
 }
-
 
 /* B's top harmonics are above the accuracy. */
 static int

@@ -7,9 +7,9 @@
    the analytic Jacobian (the Galerkin projection of the model's
    dT/dtheta, dT/domega at the samples), from the linear solution or a
    given series; the harmonics grow until the top ones and the
-   time-domain residual are below the accuracy asked for.  Stability from the Floquet
-   multipliers: the variational equation integrated along the series by a
-   fourth-order Magnus method. */
+   time-domain residual are below the accuracy asked for.  Stability from
+   the Floquet multipliers: the variational equation integrated along the
+   series by a fourth-order Magnus method. */
 #include <config.h>
 #include <float.h>
 #include <math.h>

@@ -1,5 +1,6 @@
-/* lu.h: the LU factorisation of a dense square matrix (row-major), for
-   the continuation's bordered Jacobians.  Internal to lib/. */
+/* lu.h: the LU factorisation of a dense square matrix (row-major), the
+   library's one: continuation's bordered Jacobians, harmonic balance's
+   Newton, rodas4's variational system.  Internal to lib/. */
 #ifndef AJ_LU_H
 #define AJ_LU_H
 

@@ -20,9 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_odeiv2.h>
 #include "internal.h"
+#include "lu.h"
 #include "sim.h"
 
 enum { MAXDIM = 6 };            /* the model (2) and its variational system (6) */
@@ -47,7 +47,7 @@ ros_alloc (size_t dim)
 }
 
 /* W = I - g J factored: 2 x 2 (the model's own system) by its inverse,
-   larger (its variational system) by GSL's LU into st->lu; GSL_FAILURE
+   larger (its variational system) by lu.c's LU into st->lu; GSL_FAILURE
    when W is singular (the driver then retries a shorter step). */
 static int
 factor (ros_state *st, double g)
@@ -71,10 +71,8 @@ factor (ros_state *st, double g)
   for (size_t i = 0; i < n; i++)
     for (size_t j = 0; j < n; j++)
       st->lu[i * n + j] = (i == j) - g * st->jac[i * n + j];
-  gsl_matrix_view a = gsl_matrix_view_array (st->lu, n, n);
-  gsl_permutation perm = { n, st->perm };
   int sign;
-  if (gsl_linalg_LU_decomp (&a.matrix, &perm, &sign))
+  if (aj__lu_decomp (st->lu, n, st->perm, &sign))
     return GSL_FAILURE;
   for (size_t k = 0; k < n; k++)
     if (!(st->lu[k * n + k] != 0 && isfinite (st->lu[k * n + k])))
@@ -84,7 +82,7 @@ factor (ros_state *st, double g)
 
 /* x = W^-1 x, W factored. */
 static void
-solve (ros_state *st, double x[])
+solve (const ros_state *st, double x[])
 {
   size_t n = st->dim;
   if (n == 2)
@@ -94,10 +92,7 @@ solve (ros_state *st, double x[])
       x[1] = st->w2[2] * x0 + st->w2[3] * x1;
       return;
     }
-  gsl_matrix_view a = gsl_matrix_view_array (st->lu, n, n);
-  gsl_permutation perm = { n, st->perm };
-  gsl_vector_view xv = gsl_vector_view_array (x, n);
-  gsl_linalg_LU_svx (&a.matrix, &perm, &xv.vector);
+  aj__lu_solve (st->lu, n, st->perm, x, x);
 }
 
 /* A Rosenbrock method's tableau (KPP's layout).  Stage i:
