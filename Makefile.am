@@ -51,7 +51,7 @@ TEST_LDADD = tests/libtap.a lib/libasymjoint.la $(GSL_LIBS) $(FFTW3_LIBS) -lm
 lib_tests = tests/t-params tests/t-model tests/t-equilibrium tests/t-linear \
 	tests/t-spectrum tests/t-response tests/t-simulate tests/t-steady \
 	tests/t-relax tests/t-map tests/t-shooting tests/t-hb tests/t-cont tests/t-dimless tests/t-step tests/t-window tests/t-lu \
-	tests/t-point tests/t-physical tests/t-spin
+	tests/t-point tests/t-physical tests/t-spin tests/t-subharmonic
 check_PROGRAMS = $(lib_tests) examples/minimal
 tests_t_params_LDADD = $(TEST_LDADD)
 tests_t_model_LDADD = $(TEST_LDADD)
@@ -71,6 +71,7 @@ tests_t_hb_LDADD = $(TEST_LDADD)
 tests_t_cont_LDADD = $(TEST_LDADD)
 tests_t_dimless_LDADD = $(TEST_LDADD)
 tests_t_spin_LDADD = $(TEST_LDADD)
+tests_t_subharmonic_LDADD = $(TEST_LDADD)
 # the window's aj__ functions are not exported: the test compiles its own
 tests_t_lu_SOURCES = tests/t-lu.c lib/lu.c lib/lu.h lib/status.c
 tests_t_lu_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)

@@ -118,6 +118,9 @@ reach_steady (aj_point *pt, const aj_params *p, const double y0[AJ_DIM], unsigne
   if (status)
     aj_cli_die (&cli, status, "linearising");
   status = aj_point_eval (pt, p->freq, y0, AJ_POINT_STEADY, &res);
+  if (status == AJ_ESUBHARMONIC)          /* say its period: aj-sim without --steady shows it */
+    aj_cli_error (&cli, AJ_EXIT_FAIL, 0, "reaching the steady state: %s: %u drive periods",
+                  aj_strerror (status), st->subharmonic);
   if (status && status != AJ_EUNSTABLE)    /* an unstable orbit is printed, as before */
     aj_cli_die (&cli, status, "reaching the steady state");
   *periods_taken = st->periods;

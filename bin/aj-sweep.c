@@ -366,14 +366,18 @@ sweep_rows (aj_point *pt, const aj_steady_options *so, double theta_star)
         continue;               /* written before --resume: only its orbit is wanted */
       if (status)
         {
-          aj_cli_warn (&cli, "f = %g: %s", f, aj_strerror (status));
+          if (status == AJ_ESUBHARMONIC)
+            aj_cli_warn (&cli, "f = %g: %s: %u drive periods", f, aj_strerror (status),
+                         st->subharmonic);
+          else
+            aj_cli_warn (&cli, "f = %g: %s", f, aj_strerror (status));
           failed = 1;
           for (int k = 0; k < NCOLS; k++)
             row[k] = NAN;
           row[0] = f;
           if (status == AJ_EUNSTABLE)
             row[NCOLS - 1] = st->floquet_max;
-          if (status == AJ_ELEAVES)   /* how soon it left */
+          if (status == AJ_ELEAVES || status == AJ_ESUBHARMONIC)   /* how soon it knew */
             row[NCOLS - 3] = (double) st->periods;
         }
       else

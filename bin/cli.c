@@ -976,7 +976,9 @@ static const struct
     "                       rtol/1000\n" },
   { "rtol", "      --rtol X         relative tolerance per step, in (0, 1) (from --accuracy)\n" },
   { "atol", "      --atol X         absolute tolerance per step, >= 0 (from --accuracy)\n" },
-  { "max-periods", "      --max-periods N  periods allowed to reach the steady state (20000)\n" },
+  { "max-periods", "      --max-periods N  periods allowed to reach the steady state (20000;\n"
+                   "                       a subharmonic orbit, repeating every 2..8 periods,\n"
+                   "                       fails sooner)\n" },
   { "steady-tol", "      --steady-tol X   period-to-period convergence, relative to the\n"
     "                       motion's peak-to-peak (1e-9; never tighter than rtol/2)\n" },
   { "harmonics", "      --harmonics K    harmonics measured, 1..64 (8)\n" },

@@ -42,6 +42,7 @@ enum
   AJ_EINTERRUPTED,/* stopped by the caller's cancel flag (aj_sim_options) */
   AJ_ENOBALANCE,  /* harmonic balance found no orbit within its harmonics cap */
   AJ_ELEAVES,     /* the joint left its range (aj_steady_options.spin_limit) */
+  AJ_ESUBHARMONIC,/* the motion settled on an orbit of several drive periods */
   AJ_ELAST
 };
 
@@ -621,7 +622,12 @@ typedef struct
                                monodromy matrix), when computed */
   double floquet_max;       /* the largest modulus, NaN when not computed */
   int unstable;             /* floquet_max > 1: the orbit is not the attractor */
+  unsigned subharmonic;     /* with AJ_ESUBHARMONIC, the attractor's period in
+                               drive periods (2..AJ_SUBHARMONIC_MAX), else 0 */
 } aj_steady;
+
+/* The longest subharmonic period (in drive periods) integration recognises. */
+#define AJ_SUBHARMONIC_MAX 8
 
 typedef struct aj_steady_ws aj_steady_ws;
 /* Buffers and the FFTW plan for O->samples points, made once. */
@@ -634,7 +640,11 @@ void aj_steady_ws_free (aj_steady_ws *w);
    time the joint also turned through 2 pi or more (out->spins is then 1);
    AJ_ELEAVES as soon as |theta - theta_rest| exceeds O->spin_limit
    (checked at every step; out->periods then counts the periods integrated,
-   the one left in included); the integration's own errors pass through.
+   the one left in included); AJ_ESUBHARMONIC as soon as the period-boundary
+   states repeat every k = 2..AJ_SUBHARMONIC_MAX periods, to O->tol, while
+   successive ones stay apart (a period-doubled or other subharmonic
+   attractor: out->subharmonic is k, out->periods the periods integrated);
+   the integration's own errors pass through.
    A periodic orbit that spins (advancing by whole turns, possible when
    eta_p = 0, or with p2p >= 2 pi) is measured and flagged. */
 int aj_steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o,

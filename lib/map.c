@@ -135,16 +135,24 @@ steady_metrics (const aj_steady *st, double v[])
 }
 
 /* The row of a point without an orbit (STATUS): one that left the joint's
-   range reports only the cost of finding out, one not the attractor only
-   its multiplier. */
+   range or settled on a subharmonic reports only the cost of finding out,
+   one not the attractor only its multiplier. */
+/* The failures whose row still reports what the search measured. */
+static int
+no_orbit_kept (int status)
+{
+  return status == AJ_EUNSTABLE || status == AJ_ELEAVES || status == AJ_ESUBHARMONIC;
+}
+
 static void
 no_orbit (const aj_map_spec *m, const double v[], int status, double out[])
 {
   for (size_t k = 0; k < m->nmetrics; k++)
     {
       aj_metric mk = m->metrics[k];
-      int kept = status == AJ_ELEAVES ? mk == AJ_METRIC_PERIODS || mk == AJ_METRIC_EVALS
-                                      : mk == AJ_METRIC_FLOQUET;
+      int kept = status == AJ_ELEAVES || status == AJ_ESUBHARMONIC
+                   ? mk == AJ_METRIC_PERIODS || mk == AJ_METRIC_EVALS
+                   : mk == AJ_METRIC_FLOQUET;
       out[k] = kept ? v[mk] : NAN;
     }
 }
@@ -173,7 +181,7 @@ eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[]
   if (what && m->start_at_rest)
     rest[0] = aj_point_linear (pt)->theta_star, rest[1] = 0, y0 = rest;
   if (what && (status = aj_point_eval (pt, p->freq, y0, what, &r))
-      && !((status == AJ_EUNSTABLE || status == AJ_ELEAVES) && need_nl))
+      && !(no_orbit_kept (status) && need_nl))
     return status;
   if (want_lin)
     {
@@ -187,7 +195,7 @@ eval_point (aj_point *pt, const aj_map_spec *m, const aj_params *p, double out[]
       v[AJ_METRIC_FLOQUET] = st->floquet_max;
       v[AJ_METRIC_PERIODS] = (double) st->periods;
       v[AJ_METRIC_EVALS] = (double) r.cost.rhs_evals;
-      if (status == AJ_ELEAVES || status == AJ_EUNSTABLE)
+      if (no_orbit_kept (status))
         {
           no_orbit (m, v, status, out);
           return status;
@@ -288,7 +296,7 @@ work (const aj_map_spec *m, const aj_params *base, grid *g, aj__window *win, siz
           aj__window_stop (win, st);
           break;
         }
-      if (st && st != AJ_EUNSTABLE && st != AJ_ELEAVES)
+      if (st && !no_orbit_kept (st))
         for (size_t k = 0; k < m->nmetrics; k++)
           out[k] = NAN;
       g->status[slot] = st;

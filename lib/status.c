@@ -32,6 +32,9 @@ aj_strerror (int status)
     case AJ_ELEAVES:
       return "no periodic steady state: the motion leaves the joint's range "
              "(|theta - theta_rest| over the spin limit)";
+    case AJ_ESUBHARMONIC:
+      return "no periodic steady state at the drive's period: the motion settles on a "
+             "subharmonic orbit (its period several drive periods)";
     default:
       return gsl_strerror (status);
     }

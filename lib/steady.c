@@ -232,9 +232,67 @@ typedef struct
 {
   int status;                   /* AJ_OK, or the simulation's failure */
   int converged;                /* a measured period settled */
+  unsigned subharmonic;         /* the boundary states settled with this period (>= 2) */
   double rate;                  /* the contraction per period (NaN: none seen) */
   double travel;                /* the range of theta at the period ends */
 } integration;
+
+/* The last AJ_SUBHARMONIC_MAX period-boundary states, and the residual of
+   each against the one j periods before (j = 2..), to recognise an
+   attractor of j drive periods (past a period doubling the map's fixed
+   point is unstable, and integration would otherwise run to the cap). */
+typedef struct
+{
+  double y[AJ_SUBHARMONIC_MAX][AJ_DIM];   /* state after period k at k % MAX */
+  /* residual j periods back, by the phase k % j of the orbit it ended at */
+  double d[AJ_SUBHARMONIC_MAX + 1][AJ_SUBHARMONIC_MAX];
+  unsigned settled[AJ_SUBHARMONIC_MAX + 1];/* periods in a row that settled */
+} subharmonics;
+
+/* Period K ended at Y, with residual D1 against the previous boundary and
+   tolerance TOL: the attractor's period in drive periods when the states
+   repeat every j >= 2 periods, else 0.  Settled as one period is: the
+   residual under 1e-3 TOL, or what is left of the transient, d r / (1 -
+   r) for the contraction r over j periods (taken at the same phase of the
+   orbit: successive residuals belong to different phases and differ by
+   the phase, not the transient), under TOL; held for 4 j periods in a row
+   (every phase settled), with successive states more than 10 TOL apart
+   and no divisor i >= 2 of j repeating within 10 TOL (the shorter period
+   is reported when it settles).  A slow period-1 transient under a
+   multiplier mu near -1 has |y_k - y_{k-2}| = (1 + mu) |y_k - y_{k-1}|
+   and contracts by mu^2 over two periods, so what is left stays near D1;
+   only within 1e-4 of mu = -1, where the transient needs over 10^4
+   periods, can the 1e-3 floor take it for a period-2 orbit.  Noise is not
+   settling: where the j-period map's integration error exceeds 1e-3 TOL
+   and does not contract (the steps of a subharmonic orbit need not repeat
+   from orbit to orbit as one period's do), integration runs to the cap as
+   before. */
+static unsigned
+subharmonic_add (subharmonics *h, unsigned long k, const steady_setup *ss, const double y[],
+                 double d1, double tol)
+{
+  unsigned found = 0;
+  double d[AJ_SUBHARMONIC_MAX + 1], turns;
+  for (unsigned j = 2; j <= AJ_SUBHARMONIC_MAX && j <= k; j++)
+    {
+      d[j] = residual (ss, h->y[(k - j) % AJ_SUBHARMONIC_MAX], y, &turns);
+      double *back = &h->d[j][k % j], r = k >= 2 * j && *back > 0 ? d[j] / *back : NAN;
+      double left = r < 1 ? d[j] * fmax (1, r / (1 - r)) : INFINITY;
+      *back = d[j];
+      h->settled[j] = d[j] <= 1e-3 * tol || left <= tol ? h->settled[j] + 1 : 0;
+    }
+  for (unsigned j = 2; j <= AJ_SUBHARMONIC_MAX && j <= k && !found; j++)
+    {
+      int shorter = 0;
+      for (unsigned i = 2; i < j; i++)
+        shorter |= j % i == 0 && d[i] <= 10 * tol;
+      if (h->settled[j] >= 4 * j && d1 > 10 * tol && !shorter)
+        found = j;
+    }
+  h->y[k % AJ_SUBHARMONIC_MAX][0] = y[0];
+  h->y[k % AJ_SUBHARMONIC_MAX][1] = y[1];
+  return found;
+}
 
 /* Plain integration: period after period until the boundary states agree,
    LIMIT periods at the most. */
@@ -242,14 +300,16 @@ static integration
 integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long limit,
            aj_steady *out)
 {
-  integration it = { AJ_OK, 0, NAN, 0 };
+  integration it = { AJ_OK, 0, 0, NAN, 0 };
   contraction c = { 0, NAN, NAN, NAN, NAN };
+  subharmonics sub = { .settled = { 0 } };
   double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], turns = 0;
   unsigned long k;
   aj_sim_state (s, prev);
+  sub.y[0][0] = prev[0], sub.y[0][1] = prev[1];
   double lowest = prev[0], highest = prev[0], span = NAN, tol_settled = NAN;
   int measured = 1, settled_unmeasured = 0;
-  for (k = 1; k <= limit && !it.converged; k++)
+  for (k = 1; k <= limit && !it.converged && !it.subharmonic; k++)
     {
       /* A period is measured as it goes when it may be the steady one (the
          one that converges then needs no further period); the others take
@@ -280,6 +340,9 @@ integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long l
          one (same steps, so the same map), unless the motion turned out
          smaller than the peak-to-peak the tolerance was taken from. */
       it.converged = measured && (settled || (settled_unmeasured && tol_settled <= 2 * tol));
+      unsigned repeats = subharmonic_add (&sub, k, ss, y, d, tol);
+      if (!it.converged && !settled)
+        it.subharmonic = repeats;
       settled_unmeasured = settled && !measured;
       tol_settled = tol;
       /* Measure the next period when it may be the steady one: the first
@@ -305,6 +368,11 @@ converge (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long ma
   integration it = integrate (s, ss, m, max_periods, out);
   if (it.status || it.converged)
     return it.status;
+  if (it.subharmonic)
+    {
+      out->subharmonic = it.subharmonic;
+      AJ_FAIL (AJ_ESUBHARMONIC);
+    }
   out->spins = it.travel >= AJ_TWO_PI;
   AJ_FAIL (out->spins ? AJ_ESPIN : AJ_ENOCONVERGE);
 }
@@ -419,6 +487,7 @@ clear (aj_steady *out)
   out->turns = 0;
   out->floquet_max = NAN;
   out->unstable = 0;
+  out->subharmonic = 0;
   out->floquet[0] = out->floquet[1] = gsl_complex_rect (NAN, NAN);
 }
 
@@ -514,7 +583,7 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
     {
       /* Two periods show the contraction; shoot when many more would be
          needed to reach the tolerance. */
-      integration trial = { AJ_OK, 0, NAN, 0 };
+      integration trial = { AJ_OK, 0, 0, NAN, 0 };
       if ((o->decay == 0 || prior < 0.2) && (trial = integrate (s, &ss, &m, 2, out)).status)
         return trial.status;
       converged = trial.converged;
