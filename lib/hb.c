@@ -52,6 +52,13 @@
    range) were all further than 0.4 out; 0.25 takes 87% of its balanced
    orbits. */
 #define AUTO_DEPARTURE 0.25
+/* ... and it is not tried where the linear orbit's residual at its
+   harmonics cap (input_tail, the unevenly clipped drive's kinks) is over
+   this share of the accuracy: the orbits that balanced left 0.94 to 1.9
+   times it at the end, and over Figs. 3B, 3D and 4A's maps no trial
+   above 0.275 succeeded, while the 661 above 0.3 failed after 640,000
+   torque evaluations (Fig. 4A, f 1..100). */
+#define KINK_SHARE 0.3
 
 struct aj_hb
 {
@@ -489,12 +496,51 @@ vec_norm (const double v[], size_t m)
   return sqrt (s);
 }
 
+/* What a series of H harmonics leaves unbalanced under the linear model,
+   as newton's criterion measures it (hb->tres): the input torque's
+   harmonics above H, from hb->g_omega as linear_start left it (the clipped
+   drive's exact coefficients at its samples), summed over the period and
+   taken at its largest, as an angle through the smallest dynamic
+   stiffness of a harmonic in (H, 2H].  A drive clipped unevenly (its
+   muscles' strengths differ) has a kink at every zero crossing; its
+   coefficients fall as k^-2 and the residual as 1/H, which no series of a
+   few harmonics brings under the accuracy.  When the sum of the tail's
+   amplitudes is no more than ENOUGH, that bound is returned instead (a
+   smooth drive's: no transform is needed to know it is small). */
+static double
+input_tail (aj_hb *hb, const aj_linear *lin, size_t h, double enough)
+{
+  size_t n = hb->n;
+  if (2 * h >= n / 2)
+    return 0;
+  double kdyn = INFINITY, w = base_w (hb), bound = 0, worst = 0;
+  for (size_t k = h + 1; k <= 2 * h; k++)
+    {
+      double kw = (double) k * w;
+      kdyn = fmin (kdyn, amp (lin->k - lin->inertia * kw * kw, lin->c * kw));
+    }
+  kdyn = fmax (kdyn, DBL_MIN);
+  for (size_t k = h + 1; k < n / 2; k++)
+    bound += 2 * amp (hb->g_omega[k][0], hb->g_omega[k][1]);
+  if (bound / kdyn <= enough)
+    return bound / kdyn;
+  memset (hb->spec, 0, (n / 2 + 1) * sizeof *hb->spec);
+  for (size_t k = h + 1; k < n / 2; k++)
+    hb->spec[k][0] = hb->g_omega[k][0], hb->spec[k][1] = hb->g_omega[k][1];
+  transform (hb, n, 1);
+  for (size_t j = 0; j < n; j++)
+    worst = fmax (worst, fabs (hb->buf[j]));
+  return worst / kdyn;
+}
+
 /* The linear solution (asymjoint(7) section 4: theta_k = sum_i H_i(j k w)
    U_i[k], as lib/response.c has it) of the drive clipped at 4 hmax samples
    into hb->x (all hmax harmonics: a start, so the aliasing does not
-   matter), and in *H0 the fewest harmonics whose tail is below ACC. */
+   matter), and in *H0 the fewest harmonics whose tail is below ACC; with
+   HQ > 0, in *KINK input_tail's residual at HQ harmonics (or its bound,
+   when that is under ENOUGH). */
 static int
-linear_start (aj_hb *hb, double acc, size_t *h0)
+linear_start (aj_hb *hb, double acc, size_t *h0, size_t hq, double enough, double *kink)
 {
   aj_linear lin;
   const aj_params *p = &hb->p;
@@ -524,6 +570,8 @@ linear_start (aj_hb *hb, double acc, size_t *h0)
       tail += amp (xr, xi);
     }
   memcpy (hb->xlin, hb->x, (2 * hb->hmax + 1) * sizeof *hb->x);
+  if (hq > 0)
+    *kink = input_tail (hb, &lin, hq, enough);
   return AJ_OK;
 }
 
@@ -695,9 +743,12 @@ solve (aj_hb *hb, const aj_params *p, const aj_hb_options *o, aj_hb_info *info, 
     }
   else
     {
-      if ((status = linear_start (hb, acc / 2, &h)))
+      double kink = 0;
+      if ((status = linear_start (hb, acc / 2, &h, quick ? hmax : 0, KINK_SHARE * acc, &kink)))
         return status;
-      if (quick && h > hmax)
+      /* The trial also gives up where the drive's own tail at hmax leaves
+         KINK_SHARE of the accuracy unbalanced (the criterion is acc / 2). */
+      if (quick && (h > hmax || kink > KINK_SHARE * acc))
         {
           if (info)
             *info = (aj_hb_info) { .nharm = h, .evals = 0, .top = NAN, .residual = NAN,
