@@ -238,10 +238,26 @@ const gsl_odeiv2_step_type *const aj__step_rodas4 = &rodas4_type;
    in steps a hundred times shorter than the motion needs.  Each pair
    (theta-like, omega-like) is held to atol + rtol times its own size as
    an angle, max(|theta|, |omega| / rate); steps are adjusted as GSL's
-   standard control does (at most x5 up, x0.2 down, safety 0.9). */
+   standard control does (at most x5 up, x0.2 down, safety 0.9).
+   The state's own size is never taken below MOTION_FLOOR of the largest
+   |theta| an accepted step has reached since the last reset (theta is
+   the deviation from the rest angle, the motion): where the motion
+   crosses zero, as a quasi-static orbit does at each zero crossing of
+   the drive, its kink in the clipped activation rings the fast mode, and
+   a tolerance relative to the instantaneous deviation held the ringing
+   to the absolute floor atol (rtol / 1000 from --accuracy): 80 % of the
+   steps of a slow stiff orbit (mu_m 0.1, eta_eff 1000, f 0.01).  Not
+   more than 0.03: the period boundaries sit at those crossings, and at
+   0.1 the boundary state's error reached the steady-state tolerance, so
+   that integration from the linear orbit on Fig. 3D's f = 0.1 row took
+   thousands of periods to settle.  At 0.03 Fig. 4A's map takes 5 % fewer
+   evaluations and Fig. 3D's integration 2 % fewer, with the same largest
+   p2p error against rtol 1e-12 on both. */
+#define MOTION_FLOOR 0.03
 typedef struct
 {
   double atol, rtol, rate;
+  double motion;                /* the largest |theta| of an accepted step */
 } angle_control;
 
 static void *
@@ -279,16 +295,20 @@ angle_hadjust (void *vstate, size_t dim, unsigned int ord, const double y[],
                const double yerr[], const double yp[], double *h)
 {
   (void) yp;
-  const angle_control *c = vstate;
+  angle_control *c = vstate;
   size_t th[3], om[3], np = angle_pairs (dim, th, om);
   double rmax = DBL_MIN;
   for (size_t k = 0; k < np; k++)
     {
       double size = fmax (fabs (y[th[k]]), fabs (y[om[k]]) / c->rate);
+      if (k == 0)
+        size = fmax (size, MOTION_FLOOR * c->motion);
       double tol = c->atol + c->rtol * size;
       double e = fmax (fabs (yerr[th[k]]), fabs (yerr[om[k]]) / c->rate);
       rmax = fmax (rmax, e / tol);
     }
+  if (rmax <= 1.1)             /* accepted: the motion so far */
+    c->motion = fmax (c->motion, fabs (y[0]));
   if (rmax > 1.1)
     {
       double r = 0.9 / pow (rmax, 1.0 / ord);
@@ -342,4 +362,11 @@ aj__control_angle_rate (gsl_odeiv2_control *c, double rate)
 {
   if (c->type == &angle_type)
     ((angle_control *) c->state)->rate = rate > 0 && isfinite (rate) ? rate : 1;
+}
+
+void
+aj__control_angle_reset (gsl_odeiv2_control *c)
+{
+  if (c->type == &angle_type)
+    ((angle_control *) c->state)->motion = 0;
 }

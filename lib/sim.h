@@ -107,4 +107,6 @@ int aj__steady_hb_auto (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_ste
 extern const gsl_odeiv2_step_type *const aj__step_rodas4;
 gsl_odeiv2_control *aj__control_angle_new (double atol, double rtol);
 void aj__control_angle_rate (gsl_odeiv2_control *c, double rate);
+/* Forget the motion seen (its floor on the state's size): a new run. */
+void aj__control_angle_reset (gsl_odeiv2_control *c);
 #endif

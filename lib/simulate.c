@@ -671,6 +671,7 @@ aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM])
   int status = gsl_odeiv2_driver_reset (s->e->driver);
   if (status)
     AJ_FAIL (status);
+  aj__control_angle_reset (s->e->driver->c);
   gsl_odeiv2_step_reset (s->e->aux);
   memset (&s->stats, 0, sizeof s->stats);
   s->jac_kept = 0;              /* a caller's system may have changed */
@@ -1152,6 +1153,7 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
   status = gsl_odeiv2_driver_reset (d);
   if (status)
     AJ_FAIL (status);
+  aj__control_angle_reset (d->c);
   double z[6] = { y0[0] - s->offset, y0[1], 1, 0, 0, 1 };
   double t = t0, t_end = t0 + period, h = period / 100;
   double kink = next_kink (s, t);
