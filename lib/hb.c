@@ -57,7 +57,8 @@
    this share of the accuracy: the orbits that balanced left 0.94 to 1.9
    times it at the end, and over Figs. 3B, 3D and 4A's maps no trial
    above 0.275 succeeded, while the 661 above 0.3 failed after 640,000
-   torque evaluations (Fig. 4A, f 1..100). */
+   torque evaluations (Fig. 4A, f 1..100).  Measured at --accuracy 1e-3:
+   at 1e-2 a few trials under it would have balanced (doc/performance.md). */
 #define KINK_SHARE 0.3
 
 struct aj_hb
@@ -1221,6 +1222,7 @@ aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *o
   out->newton = 0;
   out->shot = 0;
   out->turns = 0;
+  out->subharmonic = 0;         /* no integration settled on anything */
   /* The drive's harmonics n are the series' q n (a period-q orbit's
      others, its subharmonics, are not among them). */
   harmonics (hb, so->nharm, hb->q, out->h);

@@ -547,6 +547,7 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
   const aj_params *p = aj__sim_params (s);
   if (p != NULL && p->drive == AJ_DRIVE_STEP)   /* a step has no periodic state */
     AJ_FAIL (GSL_EINVAL);
+  out->subharmonic = 0;         /* harmonic balance below returns before clear () */
   if (o->method == AJ_STEADY_HB)
     {
       /* Nothing is integrated: the orbit found is checked against the

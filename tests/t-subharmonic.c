@@ -109,7 +109,7 @@ int
 main (void)
 {
   gsl_set_error_handler_off ();
-  plan (16);
+  plan (17);
   /* Past the period doublings of Fig. 4A's f = 20.6 row: periods 2 and,
      further along the cascade, 4. */
   subharmonic (0.0367838, 20.5651230835, 1e-3, 2);
@@ -146,6 +146,30 @@ main (void)
           "mu_m %.6g, f 10.2353, integrate: period 1 after %lu periods (%d: %s), multiplier %.5g%+.2gi",
           mus[i], st.periods, status, aj_strerror (status), GSL_REAL (mu), GSL_IMAG (mu));
     }
+  /* One point reused, as a map's thread does: after a subharmonic point,
+     an orbit harmonic balance finds (the default joint at f = 0.1) says 0. */
+  {
+    aj_sim_options so;
+    aj_steady_options o;
+    aj_point_result r;
+    aj_sim_options_default (&so);
+    so.rtol = 1e-3 / DEG / 2, so.atol = so.rtol / 1000;
+    fig4a (&p, 0.0367838, 20.5651230835);
+    aj_steady_options_default (&o, &p);
+    aj_point *pt = aj_point_alloc (&p, &so, &o);
+    int s1 = pt == NULL || aj_point_set_params (pt, &p) ? -1
+             : aj_point_eval (pt, p.freq, NULL, AJ_POINT_STEADY, &r);
+    unsigned k1 = r.steady.subharmonic;
+    aj_params_default (&p);
+    p.freq = 0.1;
+    int s2 = pt == NULL || aj_point_set_params (pt, &p) ? -1
+             : aj_point_eval (pt, p.freq, NULL, AJ_POINT_STEADY, &r);
+    ok (s1 == AJ_ESUBHARMONIC && k1 == 2 && s2 == AJ_OK && r.steady.periods == 0
+        && r.steady.subharmonic == 0,
+        "one point reused: subharmonic %u, then a balanced orbit (%lu periods): subharmonic %u",
+        k1, r.steady.periods, r.steady.subharmonic);
+    aj_point_free (pt);
+  }
   ok (strstr (aj_strerror (AJ_ESUBHARMONIC), "subharmonic") != NULL, "AJ_ESUBHARMONIC: \"%s\"",
       aj_strerror (AJ_ESUBHARMONIC));
   return exit_status ();
