@@ -278,7 +278,10 @@ from_degrees (double deg)
       else if (aj_cli_degrees (down) == deg)
         x = down;
     }
-  for (double d = aj_cli_degrees (x); aj_cli_degrees (nextafter (x, -INFINITY)) == d;)
+  /* (a few doubles at most; none to look for where degrees overflow:
+     a 1e308 deg spin limit walked down ulp by ulp through 1e305 rad) */
+  double d = aj_cli_degrees (x);
+  for (int i = 0; i < 4 && isfinite (d) && aj_cli_degrees (nextafter (x, -INFINITY)) == d; i++)
     x = nextafter (x, -INFINITY);
   return x;
 }
