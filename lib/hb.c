@@ -497,6 +497,21 @@ vec_norm (const double v[], size_t m)
   return sqrt (s);
 }
 
+/* The smallest dynamic stiffness |k - J (n w)^2 + i c n w| of the
+   harmonics n = FROM..TO (not below DBL_MIN: it divides a residual into
+   an angle). */
+static double
+least_stiffness (double k, double c, double inertia, double w, size_t from, size_t to)
+{
+  double least = INFINITY;
+  for (size_t n = from; n <= to; n++)
+    {
+      double nw = (double) n * w;
+      least = fmin (least, amp (k - inertia * nw * nw, c * nw));
+    }
+  return fmax (least, DBL_MIN);
+}
+
 /* What a series of H harmonics leaves unbalanced under the linear model,
    as newton's criterion measures it (hb->tres): the input torque's
    harmonics above H, from hb->g_omega as linear_start left it (the clipped
@@ -514,13 +529,8 @@ input_tail (aj_hb *hb, const aj_linear *lin, size_t h, double enough)
   size_t n = hb->n;
   if (2 * h >= n / 2)
     return 0;
-  double kdyn = INFINITY, w = base_w (hb), bound = 0, worst = 0;
-  for (size_t k = h + 1; k <= 2 * h; k++)
-    {
-      double kw = (double) k * w;
-      kdyn = fmin (kdyn, amp (lin->k - lin->inertia * kw * kw, lin->c * kw));
-    }
-  kdyn = fmax (kdyn, DBL_MIN);
+  double kdyn = least_stiffness (lin->k, lin->c, lin->inertia, base_w (hb), h + 1, 2 * h);
+  double bound = 0, worst = 0;
   for (size_t k = h + 1; k < n / 2; k++)
     bound += 2 * amp (hb->g_omega[k][0], hb->g_omega[k][1]);
   if (bound / kdyn <= enough)
@@ -635,14 +645,8 @@ newton (aj_hb *hb, const aj_hb_options *o, double acc, double tol, unsigned *ste
      (what the series leaves unbalanced, above its harmonics) as an angle
      through the smallest dynamic stiffness |k - J (n w)^2 + i c n w| of a
      harmonic n > H, k and c the period's mean -dT/dtheta, -dT/domega. */
-  double w = base_w (hb), kbar = -hb->g_theta[0][0], cbar = -hb->g_omega[0][0];
-  double kdyn = INFINITY;
-  for (size_t nn = h + 1; nn <= hb->n / 2; nn++)
-    {
-      double nw = (double) nn * w;
-      kdyn = fmin (kdyn, amp (kbar - hb->p.inertia * nw * nw, cbar * nw));
-    }
-  hb->tres = tres / fmax (kdyn, DBL_MIN);
+  double kbar = -hb->g_theta[0][0], cbar = -hb->g_omega[0][0];
+  hb->tres = tres / least_stiffness (kbar, cbar, hb->p.inertia, base_w (hb), h + 1, hb->n / 2);
   return AJ_OK;
 }
 

@@ -134,9 +134,6 @@ steady_metrics (const aj_steady *st, double v[])
   v[AJ_METRIC_NL_RATIO] = v[AJ_METRIC_LIN_P2P] > 0 ? st->p2p / v[AJ_METRIC_LIN_P2P] : NAN;
 }
 
-/* The row of a point without an orbit (STATUS): one that left the joint's
-   range or settled on a subharmonic reports only the cost of finding out,
-   one not the attractor only its multiplier. */
 /* The failures whose row still reports what the search measured. */
 static int
 no_orbit_kept (int status)
@@ -144,15 +141,17 @@ no_orbit_kept (int status)
   return status == AJ_EUNSTABLE || status == AJ_ELEAVES || status == AJ_ESUBHARMONIC;
 }
 
+/* The row of a point without an orbit (STATUS): one that left the joint's
+   range or settled on a subharmonic reports only the cost of finding out,
+   one not the attractor only its multiplier. */
 static void
 no_orbit (const aj_map_spec *m, const double v[], int status, double out[])
 {
   for (size_t k = 0; k < m->nmetrics; k++)
     {
       aj_metric mk = m->metrics[k];
-      int kept = status == AJ_ELEAVES || status == AJ_ESUBHARMONIC
-                   ? mk == AJ_METRIC_PERIODS || mk == AJ_METRIC_EVALS
-                   : mk == AJ_METRIC_FLOQUET;
+      int kept = status == AJ_EUNSTABLE ? mk == AJ_METRIC_FLOQUET
+                                        : mk == AJ_METRIC_PERIODS || mk == AJ_METRIC_EVALS;
       out[k] = kept ? v[mk] : NAN;
     }
 }

@@ -307,14 +307,13 @@ angle_hadjust (void *vstate, size_t dim, unsigned int ord, const double y[],
       double e = fmax (fabs (yerr[th[k]]), fabs (yerr[om[k]]) / c->rate);
       rmax = fmax (rmax, e / tol);
     }
-  if (rmax <= 1.1)             /* accepted: the motion so far */
-    c->motion = fmax (c->motion, fabs (y[0]));
   if (rmax > 1.1)
     {
       double r = 0.9 / pow (rmax, 1.0 / ord);
       *h *= r < 0.2 ? 0.2 : r;
       return GSL_ODEIV_HADJ_DEC;
     }
+  c->motion = fmax (c->motion, fabs (y[th[0]]));   /* accepted: the motion so far */
   if (rmax < 0.5)
     {
       double r = 0.9 / pow (rmax, 1.0 / (ord + 1.0));

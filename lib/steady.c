@@ -340,8 +340,10 @@ integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long l
          one (same steps, so the same map), unless the motion turned out
          smaller than the peak-to-peak the tolerance was taken from. */
       it.converged = measured && (settled || (settled_unmeasured && tol_settled <= 2 * tol));
+      /* (every period, to keep the history; a repeat needs d > 10 tol,
+         so never on a period that settled) */
       unsigned repeats = subharmonic_add (&sub, k, ss, y, d, tol);
-      if (!it.converged && !settled)
+      if (!it.converged)
         it.subharmonic = repeats;
       settled_unmeasured = settled && !measured;
       tol_settled = tol;
