@@ -233,6 +233,7 @@ typedef struct
   int status;                   /* AJ_OK, or the simulation's failure */
   int converged;                /* a measured period settled */
   unsigned subharmonic;         /* the boundary states settled with this period (>= 2) */
+  int hopeless;                 /* stopped early: it cannot settle within the cap */
   double rate;                  /* the contraction per period (NaN: none seen) */
   double travel;                /* the range of theta at the period ends */
 } integration;
@@ -294,22 +295,54 @@ subharmonic_add (subharmonics *h, unsigned long k, const steady_setup *ss, const
   return found;
 }
 
+/* The residual's progress: the residual when it last halved, at period
+   K_REF, and the smallest one so far. */
+typedef struct
+{
+  double ref, best;
+  unsigned long k_ref;
+} progress;
+
+/* Period K of at most LIMIT left residual D against tolerance TOL:
+   nonzero when the periods left cannot bring it down to TOL at the rate
+   it has shown.  It has not halved for W = LIMIT / 8 periods, so at one
+   halving in W periods at best it needs W log2 (best / TOL) more, and
+   that is more than LIMIT - K.  Chaos is the case (integration
+   otherwise runs to the cap: 0.2 s of Fig. 4A's 1.1 s of CPU for one
+   point), and a slow transient that does not halve in W periods could
+   not have settled within the cap either; but a chaotic transient that
+   lasts longer than W before the motion settles is taken for chaos (the
+   cap, --max-periods, sets how long one may last).  Not for a cap under
+   400 periods, whose W is too short to tell a rate. */
+static int
+hopeless (progress *g, unsigned long k, unsigned long limit, double d, double tol)
+{
+  if (k == 1 || d < g->ref / 2)
+    g->ref = d, g->k_ref = k;
+  g->best = k == 1 ? d : fmin (g->best, d);
+  unsigned long w = limit / 8;
+  return limit >= 400 && k - g->k_ref >= w && g->best > tol
+         && (double) (limit - k) < (double) w * log2 (g->best / tol);
+}
+
 /* Plain integration: period after period until the boundary states agree,
-   LIMIT periods at the most. */
+   LIMIT periods at the most, or fewer when they cannot agree within it
+   (hopeless). */
 static integration
 integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long limit,
            aj_steady *out)
 {
-  integration it = { AJ_OK, 0, 0, NAN, 0 };
+  integration it = { AJ_OK, 0, 0, 0, NAN, 0 };
   contraction c = { 0, NAN, NAN, NAN, NAN };
   subharmonics sub = { .settled = { 0 } };
   double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], turns = 0;
+  progress g = { 0, 0, 0 };
   unsigned long k;
   aj_sim_state (s, prev);
   sub.y[0][0] = prev[0], sub.y[0][1] = prev[1];
   double lowest = prev[0], highest = prev[0], span = NAN, tol_settled = NAN;
   int measured = 1, settled_unmeasured = 0;
-  for (k = 1; k <= limit && !it.converged && !it.subharmonic; k++)
+  for (k = 1; k <= limit && !it.converged && !it.subharmonic && !it.hopeless; k++)
     {
       /* A period is measured as it goes when it may be the steady one (the
          one that converges then needs no further period); the others take
@@ -335,6 +368,7 @@ integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long l
         span = m->max - m->min;
       double left = contraction_add (&c, residual (ss, prev, y, &turns), ss->prior);
       double tol = ss->rel * span + ss->atol, d = c.d, r = c.r;
+      int stalled = hopeless (&g, k, limit, d, tol);
       int settled = d <= 1e-3 * tol || left <= tol;
       /* A period that starts where an unmeasured one settled is the steady
          one (same steps, so the same map), unless the motion turned out
@@ -345,6 +379,7 @@ integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long l
       unsigned repeats = subharmonic_add (&sub, k, ss, y, d, tol);
       if (!it.converged)
         it.subharmonic = repeats;
+      it.hopeless = !it.converged && !it.subharmonic && stalled;
       settled_unmeasured = settled && !measured;
       tol_settled = tol;
       /* Measure the next period when it may be the steady one: the first
@@ -586,7 +621,7 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
     {
       /* Two periods show the contraction; shoot when many more would be
          needed to reach the tolerance. */
-      integration trial = { AJ_OK, 0, 0, NAN, 0 };
+      integration trial = { AJ_OK, 0, 0, 0, NAN, 0 };
       if ((o->decay == 0 || prior < 0.2) && (trial = integrate (s, &ss, &m, 2, out)).status)
         return trial.status;
       converged = trial.converged;

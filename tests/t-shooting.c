@@ -47,17 +47,20 @@ expected (const oscillator *o, double T, gsl_complex mu[2])
   mu[1] = gsl_complex_exp (gsl_complex_mul_real (l2, T));
 }
 
+/* The steady state of O from rest at FREQ: METHOD, at most MAX_PERIODS,
+   the period map's tolerance TOL, the integrator's RTOL. */
 static int
-run (oscillator *o, double freq, aj_steady_method method, aj_steady *out)
+run_with (oscillator *o, double freq, aj_steady_method method, unsigned long max_periods,
+          double tol, double rtol, aj_steady *out)
 {
   gsl_odeiv2_system sys = { rhs, jac, 2, o };
   aj_sim_options so;
   aj_sim_options_default (&so);
-  so.rtol = 1e-12, so.atol = 1e-14;
+  so.rtol = rtol, so.atol = 1e-14;
   aj_sim *s = aj_sim_alloc_system (&sys, &so);
   aj_steady_ws *w = aj_steady_ws_alloc (256);
-  aj_steady_options opt = { .freq = freq, .phase = 0, .reference = 0, .tol = 1e-12,
-                            .max_periods = 1000, .samples = 256, .nharm = 4,
+  aj_steady_options opt = { .freq = freq, .phase = 0, .reference = 0, .tol = tol,
+                            .max_periods = max_periods, .samples = 256, .nharm = 4,
                             .method = method, .floquet = 1, .spin_limit = INFINITY };
   double y0[2] = { 0, 0 };
   aj_sim_reset (s, 0, y0);
@@ -67,10 +70,42 @@ run (oscillator *o, double freq, aj_steady_method method, aj_steady *out)
   return status;
 }
 
+static int
+run (oscillator *o, double freq, aj_steady_method method, aj_steady *out)
+{
+  return run_with (o, freq, method, 1000, 1e-12, 1e-12, out);
+}
+
+/* An overdamped oscillator (c = 1, period 1) whose slow mode contracts by
+   RHO a period: lambda1 = ln rho, w0^2 = -(lambda1^2 + lambda1). */
+static oscillator
+slow_mode (double rho)
+{
+  double l1 = log (rho);
+  return (oscillator) { sqrt (-(l1 * l1 + l1)), 1, 1, 2 * M_PI };
+}
+
+/* The periods integration from rest needs on it to meet TOL (relative to
+   p2p), in closed form.  x = Im (X e^{i w t}) + B1 e^{l1 t} + B2 e^{l2 t}
+   with x(0) = x'(0) = 0; once the fast mode has died the residual of
+   period k is B1 rho^(k-1) (1 - rho), and what is left of the transient,
+   that times rho / (1 - rho), is B1 rho^k: under tol = TOL p2p (p2p = 2 |X|)
+   from k = ln (B1 / tol) / -ln rho. */
+static double
+periods_needed (const oscillator *o, double rho, double tol)
+{
+  double c = o->c, k = o->w0 * o->w0, w = o->w;
+  gsl_complex X = gsl_complex_div (gsl_complex_rect (o->F, 0), gsl_complex_rect (k - w * w, c * w));
+  double x0 = GSL_IMAG (X), v0 = w * GSL_REAL (X);
+  double l1 = log (rho), l2 = -c - l1;      /* l1 + l2 = -c */
+  double b1 = fabs ((-v0 + l2 * x0) / (l1 - l2));
+  return log (b1 / (tol * 2 * gsl_complex_abs (X))) / -l1;
+}
+
 int
 main (void)
 {
-  plan (15);
+  plan (18);
   aj_steady out;
   gsl_complex mu[2];
 
@@ -102,6 +137,32 @@ main (void)
   ok (run (&un, 1.3, AJ_STEADY_SHOOTING, &out) == AJ_OK && out.shot, "shooting finds the repelling orbit");
   ok (out.unstable && fabs (out.floquet_max - exp (0.4 / 2 / 1.3)) < 1e-8,
       "and flags it unstable (|mu| %g = exp (-c T / 2))", out.floquet_max);
+
+  /* Integration stops early where the residual's progress shows it cannot
+     settle within the cap (chaos), and only there.  A slow mode of rho =
+     0.95 halves the residual every 13.5 periods, under the eighth (50) of
+     a cap of 400: it runs to convergence, at the closed form's period.
+     (tol 1e-6 keeps the residual it must reach, 2.6e-9 rad, far above the
+     integration's noise, about 1e-11 rad a period at rtol 1e-12, so that
+     the contraction r it measures, and the d r / (1 - r) left, hold.) */
+  oscillator sm = slow_mode (0.95);
+  double need = periods_needed (&sm, 0.95, 1e-6);
+  int status = run_with (&sm, 1, AJ_STEADY_INTEGRATE, 400, 1e-6, 1e-12, &out);
+  ok (status == AJ_OK && fabs ((double) out.periods - need) <= 2,
+      "slow mode rho 0.95, cap 400: settles after %lu periods (closed form %.1f; %d: %s)",
+      out.periods, need, status, aj_strerror (status));
+  /* rho = 0.9998 halves it every 3466 periods, over the cap's eighth (2500
+     of 20000), and needs far more than the cap: it stops once the fast
+     mode has died (about 10 periods) and 2500 more have not halved it. */
+  sm = slow_mode (0.9998);
+  need = periods_needed (&sm, 0.9998, 1e-9);
+  status = run_with (&sm, 1, AJ_STEADY_INTEGRATE, 20000, 1e-9, 1e-10, &out);
+  ok (status == AJ_ENOCONVERGE && out.periods > 2500 && out.periods <= 2530 && need > 20000,
+      "rho 0.9998, cap 20000: AJ_ENOCONVERGE after %lu periods (%d), where %.0f are needed",
+      out.periods, status, need);
+  /* ... and with a cap of 399, under the rule's 400, it runs to the cap. */
+  status = run_with (&sm, 1, AJ_STEADY_INTEGRATE, 399, 1e-9, 1e-10, &out);
+  ok (status == AJ_ENOCONVERGE && out.periods == 399, "cap 399: the cap (%lu periods)", out.periods);
 
   /* The model: shooting and integration agree, across the workloads. */
   const double pts[][4] = {   /* eta_a, eta_p, freq, mu_m (eta_eff 1000 when mu_m != 1) */
@@ -156,7 +217,7 @@ main (void)
   double y0[2] = { p.theta_rest, 0 };
   aj_sim_reset (s, 0, y0);
   aj_steady st;
-  int status = aj_steady_state (s, w, &opt, &st);
+  status = aj_steady_state (s, w, &opt, &st);
   ok (status == AJ_OK && st.shot, "gated joint at f = 14: shooting finds an orbit");
   ok (st.unstable && st.floquet_max > 1, "which is unstable (|mu| = %g): flagged, not the attractor",
       st.floquet_max);

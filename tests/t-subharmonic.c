@@ -120,15 +120,16 @@ main (void)
   subharmonic (0.070548, 9.54095, 1e-5, 3);
 
   /* Chaos (the period-boundary states over 20000 periods repeat at no lag
-     up to 40) is no subharmonic: the cap. */
+     up to 40) is no subharmonic: AJ_ENOCONVERGE, before the cap once the
+     residual has not halved for an eighth of it. */
   aj_params p;
   aj_steady st;
   double t, y[AJ_DIM];
   fig4a (&p, 0.0367838, 9.54095);
   int status = search (&p, 1e-3, AJ_STEADY_AUTO, 3000, &st, &t, y);
-  ok (status == AJ_ENOCONVERGE && st.subharmonic == 0,
-      "chaotic mu_m 0.0367838, f 9.54095: AJ_ENOCONVERGE after 3000 periods (%d: %s)", status,
-      aj_strerror (status));
+  ok (status == AJ_ENOCONVERGE && st.subharmonic == 0 && st.periods > 375 && st.periods < 3000,
+      "chaotic mu_m 0.0367838, f 9.54095, cap 3000: AJ_ENOCONVERGE after %lu periods (%d: %s)",
+      st.periods, status, aj_strerror (status));
 
   /* Slow period-1 transients next to a period doubling (a real multiplier
      of -0.988 and -0.9987, from the measured orbit), where states two
