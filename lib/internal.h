@@ -65,6 +65,25 @@ int aj__model_has_events (const aj_params *p);
 unsigned aj__model_branch (const aj_params *p, double t, const double y[AJ_DIM],
                            double g[AJ__NEVENTS]);
 
+/* What the model's last right-hand side computed of the drive at time T
+   and of the geometry at angle THETA (NaN: nothing).  Rodas4's last two
+   stages and the slope at a step's end are taken at the same time, and
+   the next step's Jacobian at that time and state again, so that 3 of a
+   step's 7 drive evaluations and 1 of its 7 angle ones are repeats. */
+typedef struct
+{
+  double t, A[2];
+  double theta, sin_dev, cos_dev;
+} aj__model_memo;
+/* Forget what M holds (the parameters changed). */
+void aj__model_memo_clear (aj__model_memo *m);
+/* aj_model_rhs and aj_model_jacobian of P, the repeats from M: the same
+   values bit for bit. */
+int aj__model_rhs_memo (aj__model_memo *m, const aj_params *p, double t, const double y[],
+                        double dydt[]);
+int aj__model_jacobian_memo (aj__model_memo *m, const aj_params *p, double t,
+                             const double y[], double *dfdy, double dfdt[]);
+
 /* Principal value of an angle in (-pi, pi]. */
 double aj__wrap (double phase);
 

@@ -73,20 +73,29 @@ stop_torque (const aj_params *p, double theta, double omega, aj_torque *out, con
     }
 }
 
+/* Forced inlining where the compiler has it: torque_sc's callers pass a
+   constant DERIVS, and only inlined does the right-hand side shed the
+   derivative arithmetic (gcc 12 at -O2 kept one out-of-line body). */
+#if defined __GNUC__
+#define ALWAYS_INLINE inline __attribute__ ((always_inline))
+#else
+#define ALWAYS_INLINE inline
+#endif
+
 /* The torque, and with DERIVS its derivatives: one body for both, inlined
    with a constant DERIVS so that the right-hand side (the hot path: every
-   stage of every step) does none of the derivative arithmetic.  FORCES,
+   stage of every step) does none of the derivative arithmetic.  SIN_DEV
+   and COS_DEV are those of the deviation theta - theta_rest.  FORCES,
    when not NULL, receives the muscle forces before the tension clip (the
    clip's event functions). */
-static inline void
-torque (const aj_params *p, double theta, double omega, const double u[2], aj_torque *out,
-        const int derivs, double *forces)
+static ALWAYS_INLINE void
+torque_sc (const aj_params *p, double theta, double omega, double sin_dev, double cos_dev,
+           const double u[2], aj_torque *out, const int derivs, double *forces)
 {
   /* The geometry is written for theta_rest = pi/2: relabel (asymjoint(7) section 1),
      th = theta - theta_rest + pi/2, with sin th and cos th from the
      deviation so that they are exact at rest. */
   double dev = theta - p->theta_rest;
-  double sin_dev = sin (dev), cos_dev = cos (dev);
   double sn = cos_dev, cs = -sin_dev;
   int printed = p->geometry == AJ_GEOMETRY_PRINTED;
   int tension = p->muscle_force == AJ_MUSCLE_TENSION;
@@ -171,6 +180,14 @@ torque (const aj_params *p, double theta, double omega, const double u[2], aj_to
     }
 }
 
+static ALWAYS_INLINE void
+torque (const aj_params *p, double theta, double omega, const double u[2], aj_torque *out,
+        const int derivs, double *forces)
+{
+  double dev = theta - p->theta_rest;
+  torque_sc (p, theta, omega, sin (dev), cos (dev), u, out, derivs, forces);
+}
+
 void
 aj_model_torque (const aj_params *p, double theta, double omega,
                  const double u[2], aj_torque *out)
@@ -178,43 +195,66 @@ aj_model_torque (const aj_params *p, double theta, double omega,
   torque (p, theta, omega, u, out, 1, NULL);
 }
 
-static void
-clipped (const aj_params *p, double t, double u[2], double slope[2])
+void
+aj__model_memo_clear (aj__model_memo *m)
 {
-  double A[2];
-  /* aj_drive_activation's body: inside the library an exported function
-     is called through the PLT, and this runs per right-hand side */
-  aj__drive_at_time (p, t, A);
+  m->t = m->theta = NAN;
+}
+
+/* The clipped activations at T, the drive from M when T is its time. */
+static inline void
+memo_clipped (aj__model_memo *m, const aj_params *p, double t, double u[2], double slope[2])
+{
+  if (!(t == m->t))
+    {
+      /* aj_drive_activation's body: inside the library an exported
+         function is called through the PLT */
+      aj__drive_at_time (p, t, m->A);
+      m->t = t;
+    }
   for (int i = 0; i < 2; i++)
     {
-      u[i] = aj__clip (A[i]);
+      u[i] = aj__clip (m->A[i]);
       if (slope)
-        slope[i] = A[i] > 0 && A[i] < 1;
+        slope[i] = m->A[i] > 0 && m->A[i] < 1;
+    }
+}
+
+/* sin and cos of the deviation at THETA, from M when THETA is its angle. */
+static inline void
+memo_angle (aj__model_memo *m, const aj_params *p, double theta)
+{
+  if (!(theta == m->theta))
+    {
+      double dev = theta - p->theta_rest;
+      m->sin_dev = sin (dev), m->cos_dev = cos (dev);
+      m->theta = theta;
     }
 }
 
 int
-aj_model_rhs (double t, const double y[], double dydt[], void *params)
+aj__model_rhs_memo (aj__model_memo *m, const aj_params *p, double t, const double y[],
+                    double dydt[])
 {
-  const aj_params *p = params;
   double u[2];
   aj_torque tq;
-  clipped (p, t, u, NULL);
-  torque (p, y[0], y[1], u, &tq, 0, NULL);
+  memo_clipped (m, p, t, u, NULL);
+  memo_angle (m, p, y[0]);
+  torque_sc (p, y[0], y[1], m->sin_dev, m->cos_dev, u, &tq, 0, NULL);
   dydt[0] = y[1];
   dydt[1] = tq.torque / p->inertia;
   return GSL_SUCCESS;
 }
 
 int
-aj_model_jacobian (double t, const double y[], double *dfdy, double dfdt[],
-                   void *params)
+aj__model_jacobian_memo (aj__model_memo *m, const aj_params *p, double t, const double y[],
+                         double *dfdy, double dfdt[])
 {
-  const aj_params *p = params;
   double u[2], slope[2], dA[2];
   aj_torque tq;
-  clipped (p, t, u, slope);
-  torque (p, y[0], y[1], u, &tq, 1, NULL);
+  memo_clipped (m, p, t, u, slope);
+  memo_angle (m, p, y[0]);
+  torque_sc (p, y[0], y[1], m->sin_dev, m->cos_dev, u, &tq, 1, NULL);
   aj__drive_rate (p, t, dA);
   dfdy[0] = 0;
   dfdy[1] = 1;
@@ -224,6 +264,23 @@ aj_model_jacobian (double t, const double y[], double *dfdy, double dfdt[],
   dfdt[1] = (tq.d_u[AJ_FL] * slope[AJ_FL] * dA[AJ_FL]
              + tq.d_u[AJ_EXT] * slope[AJ_EXT] * dA[AJ_EXT]) / p->inertia;
   return GSL_SUCCESS;
+}
+
+int
+aj_model_rhs (double t, const double y[], double dydt[], void *params)
+{
+  aj__model_memo m;
+  aj__model_memo_clear (&m);
+  return aj__model_rhs_memo (&m, params, t, y, dydt);
+}
+
+int
+aj_model_jacobian (double t, const double y[], double *dfdy, double dfdt[],
+                   void *params)
+{
+  aj__model_memo m;
+  aj__model_memo_clear (&m);
+  return aj__model_jacobian_memo (&m, params, t, y, dfdy, dfdt);
 }
 
 int
@@ -242,7 +299,9 @@ aj__model_branch (const aj_params *p, double t, const double y[AJ_DIM],
     {
       double u[2];
       aj_torque tq;
-      clipped (p, t, u, NULL);
+      aj__model_memo m;
+      aj__model_memo_clear (&m);
+      memo_clipped (&m, p, t, u, NULL);
       torque (p, theta, omega, u, &tq, 0, f);
     }
   int low = theta < p->joint_lo, high = theta > p->joint_hi;

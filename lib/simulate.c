@@ -113,6 +113,7 @@ struct aj_sim
   double t, t_reset, h;
   double y[AJ_DIM], dy[AJ_DIM], ddy[AJ_DIM];   /* y[0] is theta - offset */
   int have_derivs;                             /* dy, ddy are those of y */
+  aj__model_memo memo;          /* the model's repeated drive and angle values */
   int jac_kept;                 /* the last Jacobian (counted_jac), at jac_t, jac_x */
   double jac_t, jac_x[AJ_DIM], jac[AJ_DIM * AJ_DIM], jac_dt[AJ_DIM];
   aj_sim_stats stats;
@@ -124,6 +125,8 @@ counted_rhs (double t, const double x[], double f[], void *data)
   aj_sim *s = data;
   double y[AJ_DIM] = { x[0] + s->offset, x[1] };
   s->stats.rhs_evals++;
+  if (s->is_model)
+    return aj__model_rhs_memo (&s->memo, &s->p, t, y, f);
   return s->user.function (t, y, f, s->user.params);
 }
 
@@ -140,7 +143,8 @@ counted_jac (double t, const double x[], double *dfdy, double dfdt[], void *data
       double y[AJ_DIM] = { x[0] + s->offset, x[1] };
       s->stats.jac_evals++;
       s->jac_kept = 0;
-      int status = s->user.jacobian (t, y, s->jac, s->jac_dt, s->user.params);
+      int status = s->is_model ? aj__model_jacobian_memo (&s->memo, &s->p, t, y, s->jac, s->jac_dt)
+                               : s->user.jacobian (t, y, s->jac, s->jac_dt, s->user.params);
       if (status != GSL_SUCCESS)
         return status;
       s->jac_kept = 1, s->jac_t = t, s->jac_x[0] = x[0], s->jac_x[1] = x[1];
@@ -612,6 +616,7 @@ aj_sim_alloc (const aj_params *p, const aj_sim_options *o)
     return NULL;
   s->p = *p;
   s->is_model = 1;
+  aj__model_memo_clear (&s->memo);
   s->offset = p->theta_rest;
   s->user.params = &s->p;
   s->events = aj__model_has_events (p);
@@ -656,6 +661,7 @@ aj_sim_set_params (aj_sim *s, const aj_params *p)
   s->p = *p;
   s->offset = p->theta_rest;
   s->jac_kept = 0;
+  aj__model_memo_clear (&s->memo);
   choose_engine (s);
   s->hmax = step_cap (s);
   s->events = aj__model_has_events (p);
