@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include "internal.h"
+#include "sim.h"
 
 struct aj_point
 {
@@ -118,7 +119,7 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
     return AJ_OK;
   aj_params q = pt->p;
   aj_steady_options so = pt->steady;
-  double start[AJ_DIM];
+  double start[AJ_DIM], reach = 0;
   q.freq = so.freq = freq;
   if (seeded)
     {
@@ -128,9 +129,14 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
     }
   else if (y0 != NULL)
     start[0] = y0[0], start[1] = y0[1], so.balance = 0;
-  else if ((status = aj_response_orbit_start (pt->resp, freq, start)))
+  else if ((status = aj__response_orbit_start (pt->resp, freq, start, &reach)))
     return status;
-  if ((status = aj_sim_set_params (pt->sim, &q)) || (status = aj_sim_reset (pt->sim, 0, start)))
+  if ((status = aj_sim_set_params (pt->sim, &q)))
+    return status;
+  /* From the linear orbit, the motion it reaches (Rodas4's tolerance where
+     the motion crosses zero, the start included). */
+  aj__sim_expect_motion (pt->sim, reach);
+  if ((status = aj_sim_reset (pt->sim, 0, start)))
     return status;
   status = aj_steady_state (pt->sim, pt->ws, &so, &out->steady);
   aj_sim_stats_get (pt->sim, &out->cost);

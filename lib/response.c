@@ -309,6 +309,13 @@ aj__summary_of (aj_response *r, double freq, aj_summary *s)
 int
 aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM])
 {
+  double reach;
+  return aj__response_orbit_start (r, freq, y0, &reach);
+}
+
+int
+aj__response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM], double *reach)
+{
   if (!r->ready)
     AJ_FAIL (GSL_EINVAL);
   if (!(isfinite (freq) && freq > 0))
@@ -320,11 +327,13 @@ aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM])
   /* A start, not a measurement: the first harmonics carry it (theta's fall
      off as n^-2 or faster). */
   size_t nk = r->n / 2 < ORBIT_HARMONICS ? r->n / 2 : ORBIT_HARMONICS;
+  double amplitudes = 0;
   for (size_t k = 0; k < nk; k++)
     {
       gsl_complex y = theta_dft (r, k, w);
       gsl_complex x = coefficient (GSL_REAL (y), GSL_IMAG (y), k, r->n);
       theta += GSL_REAL (x) * c - GSL_IMAG (x) * s;
+      amplitudes += gsl_complex_abs (x);
       omega += (double) k * w * (-GSL_REAL (x) * s - GSL_IMAG (x) * c);
       /* e^{i (k+1) tau} by rotation; the drift over n/2 terms is ~n eps */
       double cn = c * c1 - s * s1;
@@ -332,5 +341,8 @@ aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM])
     }
   y0[0] = r->lin.theta_star + theta * r->scale;
   y0[1] = omega * r->scale;
+  /* the harmonics' amplitudes (the mean's included) bound the deviation
+     from theta* */
+  *reach = fabs (r->lin.theta_star - r->p.theta_rest) + amplitudes * r->scale;
   return AJ_OK;
 }

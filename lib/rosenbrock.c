@@ -240,8 +240,9 @@ const gsl_odeiv2_step_type *const aj__step_rodas4 = &rodas4_type;
    an angle, max(|theta|, |omega| / rate); steps are adjusted as GSL's
    standard control does (at most x5 up, x0.2 down, safety 0.9).
    The state's own size is never taken below MOTION_FLOOR of the largest
-   |theta| an accepted step has reached since the last reset (theta is
-   the deviation from the rest angle, the motion): where the motion
+   |theta| an accepted step has reached since the last reset, or of the
+   motion the caller expects (aj__sim_expect_motion), whichever is larger
+   (theta is the deviation from the rest angle, the motion): where the motion
    crosses zero, as a quasi-static orbit does at each zero crossing of
    the drive, its kink in the clipped activation rings the fast mode, and
    a tolerance relative to the instantaneous deviation held the ringing
@@ -252,7 +253,11 @@ const gsl_odeiv2_step_type *const aj__step_rodas4 = &rodas4_type;
    that integration from the linear orbit on Fig. 3D's f = 0.1 row took
    thousands of periods to settle.  At 0.03 Fig. 4A's map takes 5 % fewer
    evaluations and Fig. 3D's integration 2 % fewer, with the same largest
-   p2p error against rtol 1e-12 on both. */
+   p2p error against rtol 1e-12 on both.  The motion expected from the
+   linear orbit (a search's start, which sits at a zero crossing) takes
+   5 % more off Fig. 4A's (2,204 to 2,098 evaluations a point; from the
+   orbit, integration 3,063 to 2,957 and shooting 5,500 to 5,352), the
+   same largest errors again, Fig. 3D's unchanged. */
 #define MOTION_FLOOR 0.03
 typedef struct
 {
@@ -364,8 +369,8 @@ aj__control_angle_rate (gsl_odeiv2_control *c, double rate)
 }
 
 void
-aj__control_angle_reset (gsl_odeiv2_control *c)
+aj__control_angle_reset (gsl_odeiv2_control *c, double motion)
 {
   if (c->type == &angle_type)
-    ((angle_control *) c->state)->motion = 0;
+    ((angle_control *) c->state)->motion = motion;
 }

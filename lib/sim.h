@@ -107,6 +107,14 @@ int aj__steady_hb_auto (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_ste
 extern const gsl_odeiv2_step_type *const aj__step_rodas4;
 gsl_odeiv2_control *aj__control_angle_new (double atol, double rtol);
 void aj__control_angle_rate (gsl_odeiv2_control *c, double rate);
-/* Forget the motion seen (its floor on the state's size): a new run. */
-void aj__control_angle_reset (gsl_odeiv2_control *c);
+/* Forget the motion seen (its floor on the state's size): a new run,
+   expected to reach |theta - theta_rest| = MOTION (0: nothing known). */
+void aj__control_angle_reset (gsl_odeiv2_control *c, double motion);
+/* The motion S's runs until its next aj_sim_set_params are expected to
+   reach, |theta - theta_rest| at the most, rad: Rodas4's error control
+   takes its floor on the state's size from it before a run has reached
+   it (at a run's start the motion seen is nothing, and a start at a zero
+   crossing of the drive held the clip's ringing there to the absolute
+   tolerance).  Reset to 0 by aj_sim_set_params. */
+void aj__sim_expect_motion (aj_sim *s, double motion);
 #endif

@@ -104,6 +104,7 @@ struct aj_sim
   aj_sim_options o;
   double hmax;
   double rate;                  /* omega's scale in the angle error control */
+  double motion;                /* the motion expected (aj__sim_expect_motion) */
   double range_lo, range_hi;    /* aj__sim_set_range, in theta - offset */
   /* Phases (rad, in [0, 2 pi)) where an activation crosses 0 or 1: the
      right-hand side has a kink there, so steps end on them. */
@@ -661,12 +662,19 @@ aj_sim_set_params (aj_sim *s, const aj_params *p)
   s->p = *p;
   s->offset = p->theta_rest;
   s->jac_kept = 0;
+  s->motion = 0;
   aj__model_memo_clear (&s->memo);
   choose_engine (s);
   s->hmax = step_cap (s);
   s->events = aj__model_has_events (p);
   find_kinks (s);
   return AJ_OK;
+}
+
+void
+aj__sim_expect_motion (aj_sim *s, double motion)
+{
+  s->motion = isfinite (motion) && motion > 0 ? motion : 0;
 }
 
 int
@@ -677,7 +685,7 @@ aj_sim_reset (aj_sim *s, double t0, const double y0[AJ_DIM])
   int status = gsl_odeiv2_driver_reset (s->e->driver);
   if (status)
     AJ_FAIL (status);
-  aj__control_angle_reset (s->e->driver->c);
+  aj__control_angle_reset (s->e->driver->c, s->motion);
   gsl_odeiv2_step_reset (s->e->aux);
   memset (&s->stats, 0, sizeof s->stats);
   s->jac_kept = 0;              /* a caller's system may have changed */
@@ -1159,7 +1167,7 @@ aj__sim_period_map (aj_sim *s, double t0, double period, const double y0[AJ_DIM]
   status = gsl_odeiv2_driver_reset (d);
   if (status)
     AJ_FAIL (status);
-  aj__control_angle_reset (d->c);
+  aj__control_angle_reset (d->c, s->motion);
   double z[6] = { y0[0] - s->offset, y0[1], 1, 0, 0, 1 };
   double t = t0, t_end = t0 + period, h = period / 100;
   double kink = next_kink (s, t);

@@ -3,7 +3,8 @@
    (asymjoint(7) section 5): 1% in amplitude and 0.5 degrees in phase at
    a = 0.01, and the asymmetric drive's DC and 2nd harmonic to 2%; the error
    shrinks at least in proportion to a.  Also: the worked example, every
-   stepper, and the period cap. */
+   stepper, the automatic stepper on slow stiff orbits, and the period
+   cap. */
 #include <config.h>
 #include <math.h>
 #include <stdio.h>
@@ -47,9 +48,12 @@ compare (const aj_params *p, const aj_sim_options *so, errors *e)
 }
 
 /* The steady state at P (started on the linear orbit, with the decay and
-   fastest rates the tools pass) with stepper ST at RTOL; 0 on success. */
+   fastest rates the tools pass) with stepper ST at RTOL, from the start
+   state Y0 when not NULL (as given, so that the search does not know it
+   is the linear orbit's); 0 on success, the evaluations into *EVALS. */
 static int
-steady_at (const aj_params *p, aj_stepper st, double rtol, aj_steady *out, aj_stepper *used)
+steady_from (const aj_params *p, aj_stepper st, double rtol, const double y0[AJ_DIM],
+             aj_steady *out, aj_stepper *used, unsigned long *evals)
 {
   aj_sim_options so;
   aj_steady_options o;
@@ -64,11 +68,19 @@ steady_at (const aj_params *p, aj_stepper st, double rtol, aj_steady *out, aj_st
       aj_point_free (pt);
       return -1;
     }
-  int status = aj_point_eval (pt, p->freq, NULL, AJ_POINT_STEADY, &r);
+  int status = aj_point_eval (pt, p->freq, y0, AJ_POINT_STEADY, &r);
   *out = r.steady;
   *used = aj_sim_stepper (aj_point_sim (pt));
+  *evals = r.cost.rhs_evals;
   aj_point_free (pt);
   return status;
+}
+
+static int
+steady_at (const aj_params *p, aj_stepper st, double rtol, aj_steady *out, aj_stepper *used)
+{
+  unsigned long evals;
+  return steady_from (p, st, rtol, NULL, out, used, &evals);
 }
 
 /* A drive period much longer than the joint's fastest time scale: the
@@ -117,6 +129,37 @@ stiff_for_the_drive (void)
       d = fabs (st.h[1].amp - ref.h[1].amp) * DEG;
       ok (d < 1e-3, "f = %g: and amp1 within 1e-3 deg (%.2g)", freqs[i], d);
     }
+
+  /* A slow stiff orbit of Fig. 4A (mu_m 0.1, eta_eff 1000), unevenly
+     clipped: each kink of the clip rings the fast mode where the motion
+     crosses zero, the period's start among them.  From the linear orbit
+     rodas4 holds the state's size there to 3 % of the motion that orbit
+     reaches; from the same state given as a bare start, to 3 % of the
+     motion reached so far (nothing at the start).  Both agree with rk8pd
+     at rtol 1e-12 to the accuracy, and the first takes fewer evaluations. */
+  aj_params_default (&p);
+  p.mu_m = 0.1;
+  aj_params_set_eta_eff (&p, 1000);
+  const double slow[] = { 0.01, 0.1 };
+  aj_response *rs = aj_response_alloc (1024);
+  for (int i = 0; i < 2 && rs != NULL; i++)
+    {
+      double y0[AJ_DIM];
+      unsigned long e_hint, e_bare, e_ref;
+      aj_steady bare;
+      p.freq = slow[i];
+      int s0 = aj_response_setup (rs, &p) || aj_response_orbit_start (rs, p.freq, y0);
+      int s1 = steady_from (&p, AJ_STEPPER_RK8PD, 1e-12, NULL, &ref, &used, &e_ref);
+      int s2 = steady_from (&p, AJ_STEPPER_AUTO, 1e-3 / DEG / 2, NULL, &st, &used, &e_hint);
+      int s3 = steady_from (&p, AJ_STEPPER_AUTO, 1e-3 / DEG / 2, y0, &bare, &used, &e_bare);
+      double d1 = fabs (st.p2p - ref.p2p) * DEG, d2 = fabs (bare.p2p - ref.p2p) * DEG;
+      ok (!s0 && !s1 && !s2 && !s3 && used == AJ_STEPPER_RODAS4 && d1 < 1e-3 && d2 < 1e-3,
+          "mu_m 0.1, eta_eff 1000, f = %g: rodas4 from the linear orbit and from a bare start "
+          "within 1e-3 deg of rk8pd's (%.2g, %.2g deg)", slow[i], d1, d2);
+      ok (e_hint < e_bare, "and from the linear orbit in fewer evaluations (%lu against %lu)",
+          e_hint, e_bare);
+    }
+  aj_response_free (rs);
 }
 
 int
@@ -126,7 +169,7 @@ main (void)
   enum { NF = sizeof freqs / sizeof freqs[0] };
   aj_sim_options so;
   aj_params p;
-  plan (34);
+  plan (38);
   resp = aj_response_alloc (4096);
   ws = aj_steady_ws_alloc (256);
   aj_sim_options_default (&so);
