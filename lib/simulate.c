@@ -226,7 +226,9 @@ next_kink (const aj_sim *s, double t)
       if (d < 0)
         d += AJ_TWO_PI;
       double tk = t + d / w;
-      if (tk <= t * (1 + 4 * DBL_EPSILON) + 4 * DBL_MIN)   /* on the kink now */
+      /* on the kink now (t may be negative: a search from the linear
+         orbit starts before t = 0) */
+      if (tk <= t * (t >= 0 ? 1 + 4 * DBL_EPSILON : 1 - 4 * DBL_EPSILON) + 4 * DBL_MIN)
         tk += AJ_TWO_PI / w;
       best = fmin (best, tk);
     }

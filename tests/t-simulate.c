@@ -124,10 +124,40 @@ rodas4_closed_form (void)
     }
 }
 
+/* The model from a negative time across the clip's kinks (the steps end
+   on them; a run from the linear orbit starts before t = 0): it ends, and
+   since the drive has period T, the same run one period later (from t0 +
+   T, the same state) reaches the same state at t + T. */
+static void
+negative_start (void)
+{
+  aj_params p;
+  aj_params_default (&p);
+  p.mu_m = 0.1;
+  aj_params_set_eta_eff (&p, 1000);   /* unevenly clipped: kinks at four phases */
+  p.freq = 1;
+  aj_sim_options so;
+  aj_sim_options_default (&so);
+  so.rtol = 1e-11, so.atol = 1e-14;
+  so.max_steps = 100000;        /* a few hundred are needed: a stuck run fails */
+  aj_sim *s = aj_sim_alloc (&p, &so);
+  double y0[2] = { p.theta_rest + 0.1, 0 }, ya[2], yb[2];
+  int s1 = s == NULL || aj_sim_reset (s, -0.7, y0) || aj_sim_run (s, 2.3, NULL, NULL);
+  if (!s1)
+    aj_sim_state (s, ya);
+  int s2 = s == NULL || aj_sim_reset (s, 0.3, y0) || aj_sim_run (s, 3.3, NULL, NULL);
+  if (!s2)
+    aj_sim_state (s, yb);
+  ok (!s1 && !s2 && fabs (ya[0] - yb[0]) < 1e-8 && fabs (ya[1] - yb[1]) < 1e-6,
+      "from t = -0.7 across kinks to 2.3, and the same from 0.3 to 3.3 (off by %.2g rad)",
+      s1 || s2 ? NAN : fabs (ya[0] - yb[0]));
+  aj_sim_free (s);
+}
+
 int
 main (void)
 {
-  plan (29);
+  plan (30);
   aj_sim_options so;
   aj_sim_options_default (&so);
   so.rtol = 1e-12, so.atol = 1e-14;
@@ -260,6 +290,7 @@ main (void)
   implicit_dense_output (AJ_STEPPER_BSIMP);
   implicit_dense_output (AJ_STEPPER_RODAS4);
   rodas4_closed_form ();
+  negative_start ();
   aj_steady_ws_free (ws);
   aj_sim_free (NULL);
   aj_steady_ws_free (NULL);
