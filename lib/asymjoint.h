@@ -425,6 +425,8 @@ int aj_response_eval (aj_response *r, double freq, size_t nharm,
    steady state from which only the nonlinear part of the transient must
    decay. */
 int aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM]);
+/* The same at time T (drive phase 2 pi FREQ T + phase). */
+int aj_response_orbit_at (aj_response *r, double freq, double t, double y0[AJ_DIM]);
 
 /* P_rigid (rad): the linear p2p of the rigid reference (eta_p = gamma = 0,
    its own equilibrium, w -> 0).  0 when that reference has no gain.

@@ -87,9 +87,10 @@ int aj__model_jacobian_memo (aj__model_memo *m, const aj_params *p, double t,
 /* Principal value of an angle in (-pi, pi]. */
 double aj__wrap (double phase);
 
-/* aj_response_orbit_start, and into *REACH a bound on the linear orbit's
+/* aj_response_orbit_at, and into *REACH a bound on the linear orbit's
    largest |theta - theta_rest| (response.c). */
-int aj__response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM], double *reach);
+int aj__response_orbit (aj_response *r, double freq, double t, double y0[AJ_DIM],
+                        double *reach);
 /* aj_response_summary of R as it is set up, at FREQ (response.c). */
 int aj__summary_of (aj_response *r, double freq, aj_summary *s);
 

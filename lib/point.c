@@ -119,8 +119,10 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
     return AJ_OK;
   aj_params q = pt->p;
   aj_steady_options so = pt->steady;
-  double start[AJ_DIM], reach = 0;
+  double start[AJ_DIM], reach = 0, t0 = 0;
   q.freq = so.freq = freq;
+  if ((status = aj_sim_set_params (pt->sim, &q)))
+    return status;
   if (seeded)
     {
       start[0] = pt->orbit_y0[0], start[1] = pt->orbit_y0[1];
@@ -129,14 +131,19 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
     }
   else if (y0 != NULL)
     start[0] = y0[0], start[1] = y0[1], so.balance = 0;
-  else if ((status = aj__response_orbit_start (pt->resp, freq, start, &reach)))
-    return status;
-  if ((status = aj_sim_set_params (pt->sim, &q)))
-    return status;
+  else
+    {
+      /* On the linear orbit as long before t = 0 as the search lets a
+         transient die first, so that its periods start at a boundary
+         (aj__steady_settle) */
+      t0 = -aj__steady_settle (pt->sim, &so);
+      if ((status = aj__response_orbit (pt->resp, freq, t0, start, &reach)))
+        return status;
+    }
   /* From the linear orbit, the motion it reaches (Rodas4's tolerance where
      the motion crosses zero, the start included). */
   aj__sim_expect_motion (pt->sim, reach);
-  if ((status = aj_sim_reset (pt->sim, 0, start)))
+  if ((status = aj_sim_reset (pt->sim, t0, start)))
     return status;
   status = aj_steady_state (pt->sim, pt->ws, &so, &out->steady);
   aj_sim_stats_get (pt->sim, &out->cost);
@@ -148,7 +155,7 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
       aj_sim_stats first = out->cost;
       unsigned long periods = out->steady.periods;
       so.method = AJ_STEADY_INTEGRATE;
-      if ((status = aj_sim_reset (pt->sim, 0, start)))
+      if ((status = aj_sim_reset (pt->sim, t0, start)))
         return status;
       status = aj_steady_state (pt->sim, pt->ws, &so, &out->steady);
       aj_sim_stats_get (pt->sim, &out->cost);

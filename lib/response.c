@@ -310,19 +310,28 @@ int
 aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM])
 {
   double reach;
-  return aj__response_orbit_start (r, freq, y0, &reach);
+  return aj__response_orbit (r, freq, 0, y0, &reach);
 }
 
 int
-aj__response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM], double *reach)
+aj_response_orbit_at (aj_response *r, double freq, double t, double y0[AJ_DIM])
+{
+  double reach;
+  if (!isfinite (t))
+    AJ_FAIL (GSL_EDOM);
+  return aj__response_orbit (r, freq, t, y0, &reach);
+}
+
+int
+aj__response_orbit (aj_response *r, double freq, double t, double y0[AJ_DIM], double *reach)
 {
   if (!r->ready)
     AJ_FAIL (GSL_EINVAL);
   if (!(isfinite (freq) && freq > 0))
     AJ_FAIL (GSL_EDOM);
-  /* theta(tau) = Re sum X_k e^{i k tau} at tau = phase (t = 0), and its
+  /* theta(tau) = Re sum X_k e^{i k tau} at tau = w t + phase, and its
      time derivative, w Re sum i k X_k e^{i k tau}. */
-  double w = AJ_TWO_PI * freq, tau = r->p.phase, theta = 0, omega = 0;
+  double w = AJ_TWO_PI * freq, tau = w * t + r->p.phase, theta = 0, omega = 0;
   double c1 = cos (tau), s1 = sin (tau), c = 1, s = 0;
   /* A start, not a measurement: the first harmonics carry it (theta's fall
      off as n^-2 or faster). */

@@ -101,6 +101,15 @@ size_t aj__hb_samples_for (size_t h, size_t ratio);
    unless it succeeds (its evaluation count aside). */
 int aj__steady_hb_auto (aj_sim *s, aj_hb *hb, const aj_steady_options *o, aj_steady *out,
                         double lo, double hi);
+/* How long aj_steady_state from the state S is in lets a transient die
+   before its first period (a transient that dies well within a period,
+   the linear decay rate known; 0: none, and always for shooting, which
+   starts where it is).  A caller that can start the search that long
+   before a period boundary (aj_point, from the linear orbit) makes the
+   periods start on one, where the drive crosses zero: on a slow stiff
+   orbit the clip's kinks ring there, and a period started after them
+   crosses three pairs of kinks instead of two. */
+double aj__steady_settle (const aj_sim *s, const aj_steady_options *o);
 /* The Rosenbrock stepper of rosenbrock.c (AJ_STEPPER_RODAS4), and its
    error control: errors measured as angles, omega's divided by RATE
    (aj__control_angle_rate; 1 until set). */

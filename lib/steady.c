@@ -493,11 +493,20 @@ setup (aj_sim *s, const aj_steady_options *o)
   return ss;
 }
 
-/* Let a transient die for SETTLE when that is shorter than PERIOD. */
-static int
-run_out (aj_sim *s, double settle, double period, aj_steady *out)
+double
+aj__steady_settle (const aj_sim *s, const aj_steady_options *o)
 {
-  int status = settle < period ? aj_sim_run (s, aj_sim_time (s) + settle, NULL, NULL) : AJ_OK;
+  if (!(o->decay > 0) || o->method == AJ_STEADY_SHOOTING || o->method == AJ_STEADY_HB)
+    return 0;
+  double settle = log (1 / fmax (o->tol, aj__sim_rtol (s) / 2)) / o->decay;
+  return settle < 1 / o->freq ? settle : 0;
+}
+
+/* Let a transient die for SETTLE. */
+static int
+run_out (aj_sim *s, double settle, aj_steady *out)
+{
+  int status = aj_sim_run (s, aj_sim_time (s) + settle, NULL, NULL);
   if (status == AJ_ELEAVES)
     out->periods = 1;           /* left within the first period */
   return status;
@@ -613,8 +622,8 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
   /* With the linear decay rate known, let a transient that dies well
      within a period die first (its phase does not matter: harmonics are
      quoted relative to the drive whatever the start). */
-  if (o->decay > 0 && o->method != AJ_STEADY_SHOOTING
-      && (status = run_out (s, log (1 / ss.rel) / o->decay, ss.period, out)))
+  double settle = aj__steady_settle (s, o);
+  if (settle > 0 && (status = run_out (s, settle, out)))
     return status;
 
   if (o->method == AJ_STEADY_AUTO)

@@ -1,6 +1,7 @@
 /* t-point: the operating-point pipeline is the pipeline it replaces: the
-   linear response set up, its prediction and orbit start, the simulation
-   set and reset there, the steady state with the linearisation's rates;
+   linear response set up, its prediction and orbit (taken as long before
+   t = 0 as the search lets a transient die first), the simulation set and
+   reset there, the steady state with the linearisation's rates;
    every number the same to the bit.  An unstable orbit is AJ_EUNSTABLE
    with its multipliers; a start given is used; calls out of order fail.
    AJ_POINT_FOLLOW starts on the orbit the last one found, forgets it after
@@ -20,18 +21,24 @@ by_hand (const aj_params *p, const aj_sim_options *so, aj_steady_options o, cons
   aj_response *r = aj_response_alloc (AJ_RESPONSE_SAMPLES);
   aj_steady_ws *ws = aj_steady_ws_alloc (o.samples);
   aj_sim *s = aj_sim_alloc (p, so);
-  double y0[AJ_DIM];
+  double y0[AJ_DIM], t0 = 0;
   int status = aj_response_setup (r, p);
   if (!status)
     status = aj_response_eval (r, p->freq, o.nharm, lin_h, lp);
-  if (!status)
-    status = aj_response_orbit_start (r, p->freq, y0);
-  if (start)     /* a start of the caller's: the search from it, no balance first */
-    y0[0] = start[0], y0[1] = start[1], o.balance = 0;
   o.freq = p->freq, o.phase = p->phase, o.reference = p->theta_rest;
   aj_steady_options_linear (&o, aj_response_linear (r));
+  /* From the linear orbit, as long before t = 0 as the search lets a
+     transient die first (the log of the period map's tolerance over the
+     decay rate), when that is shorter than a period (not for shooting). */
+  double settle = log (1 / fmax (o.tol, so->rtol / 2)) / o.decay;
+  if (!start && o.method != AJ_STEADY_SHOOTING && o.decay > 0 && settle < 1 / p->freq)
+    t0 = -settle;
   if (!status)
-    status = aj_sim_reset (s, 0, y0);
+    status = aj_response_orbit_at (r, p->freq, t0, y0);
+  if (start)     /* a start of the caller's: the search from it, no balance first */
+    y0[0] = start[0], y0[1] = start[1], o.balance = 0;
+  if (!status)
+    status = aj_sim_reset (s, t0, y0);
   if (!status)
     status = aj_steady_state (s, ws, &o, st);
   aj_sim_free (s);

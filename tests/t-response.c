@@ -29,7 +29,7 @@ main (void)
   aj_harmonic h[9], u[9];
   aj_response_point pt;
   aj_summary s;
-  plan (44);
+  plan (48);
   aj_response *r = aj_response_alloc (N);
   ok (isnan (aj_response_rigid_p2p (r)), "P_rigid before any set-up: NaN");
   ok (r != NULL, "workspace allocated");
@@ -186,6 +186,33 @@ main (void)
   is_double (s.at.rho_db, 0.008, 5e-4, "worked example: rho at f = 1");
   is_double (s.at.p2p * 180 / M_PI, 28.6745, 5e-5, "worked example: linear p2p, deg");
   is_double (s.at.phase * 180 / M_PI, -0.5405, 5e-5, "worked example: linear phase1, deg");
+
+  /* The linear orbit at a time: a quarter period on is the start with the
+     drive phase a quarter turn on, a whole period (either way) the start
+     itself, and omega is theta's rate (central difference, h = 1e-5 of
+     the period: error ~ (w h)^2 / 6 of the motion). */
+  double y0[AJ_DIM], yq[AJ_DIM], yp[AJ_DIM], ym[AJ_DIM], ya[AJ_DIM], yb[AJ_DIM];
+  const double fq = 0.7, T = 1 / fq, dt = 1e-5 * T;
+  aj_params_default (&p);
+  p.mu_m = 10;
+  aj_params_set_eta_eff (&p, 1000);
+  aj_params q = p;
+  q.phase = p.phase + M_PI / 2;
+  aj_response_setup (r, &q);
+  aj_response_orbit_start (r, fq, yq);
+  aj_response_setup (r, &p);
+  aj_response_orbit_start (r, fq, y0);
+  ok (aj_response_orbit_at (r, fq, T / 4, ya) == AJ_OK && fabs (ya[0] - yq[0]) < 1e-12
+      && fabs (ya[1] - yq[1]) < 1e-10, "orbit at T/4: the start a quarter turn of phase on");
+  aj_response_orbit_at (r, fq, T, yp);
+  aj_response_orbit_at (r, fq, -T, ym);
+  ok (fabs (yp[0] - y0[0]) < 1e-12 && fabs (ym[0] - y0[0]) < 1e-12 && fabs (yp[1] - y0[1]) < 1e-10
+      && fabs (ym[1] - y0[1]) < 1e-10, "orbit at T and -T: the start");
+  aj_response_orbit_at (r, fq, 0.3 * T + dt, ya);
+  aj_response_orbit_at (r, fq, 0.3 * T - dt, yb);
+  aj_response_orbit_at (r, fq, 0.3 * T, yp);
+  is_double ((ya[0] - yb[0]) / (2 * dt), yp[1], 1e-7, "orbit at 0.3 T: omega is theta's rate");
+  ok (aj_response_orbit_at (r, fq, NAN, ya) == GSL_EDOM, "orbit at a NaN time: GSL_EDOM");
   aj_response_free (r);
   aj_response_free (NULL);
   return exit_status ();
