@@ -981,9 +981,10 @@ static const struct
   { "atol", "      --atol X         absolute tolerance per step, >= 0 (from --accuracy)\n" },
   { "max-periods", "      --max-periods N  periods allowed to reach the steady state (20000;\n"
                    "                       a subharmonic orbit, repeating every 2..8 periods,\n"
-                   "                       fails sooner, and so does a motion whose residual\n"
-                   "                       has not halved for N/8 periods when N/8 a halving\n"
-                   "                       cannot reach the tolerance in the periods left)\n" },
+                   "                       fails sooner, and so does a motion whose largest\n"
+                   "                       residual over N/8 periods has not halved twice in a\n"
+                   "                       row, when a halving per N/8 periods cannot reach the\n"
+                   "                       tolerance in the periods left; N >= 400)\n" },
   { "steady-tol", "      --steady-tol X   period-to-period convergence, relative to the\n"
     "                       motion's peak-to-peak (1e-9; never tighter than rtol/2)\n" },
   { "harmonics", "      --harmonics K    harmonics measured, 1..64 (8)\n" },

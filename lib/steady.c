@@ -295,34 +295,45 @@ subharmonic_add (subharmonics *h, unsigned long k, const steady_setup *ss, const
   return found;
 }
 
-/* The residual's progress: the residual when it last halved, at period
-   K_REF, and the smallest one so far. */
+/* The residual's progress, window by window of W = limit / 8 periods:
+   the largest residual of the window under way and of the one before,
+   and how many windows in a row have not halved the one before's. */
 typedef struct
 {
-  double ref, best;
-  unsigned long k_ref;
+  double cur, prev;
+  unsigned stalls;
 } progress;
 
 /* Period K of at most LIMIT left residual D against tolerance TOL:
    nonzero when the periods left cannot bring it down to TOL at the rate
-   it has shown.  It has not halved for W = LIMIT / 8 periods, so at one
-   halving in W periods at best it needs W log2 (best / TOL) more, and
-   that is more than LIMIT - K.  Chaos is the case (integration
-   otherwise runs to the cap: 0.2 s of Fig. 4A's 1.1 s of CPU for one
-   point), and a slow transient that does not halve in W periods could
-   not have settled within the cap either; but a chaotic transient that
-   lasts longer than W before the motion settles is taken for chaos (the
-   cap, --max-periods, sets how long one may last).  Not for a cap under
-   400 periods, whose W is too short to tell a rate. */
+   it has shown.  Two windows in a row have not halved the largest
+   residual of the window before, so at one halving in W periods at best
+   it needs W log2 (largest / TOL) more, and that is more than LIMIT - K.
+   The windows' largest residuals, not single ones: a start off the orbit
+   in theta alone moves little in its first period, and complex
+   multipliers make the residual rise and fall, while the envelope of a
+   decaying transient halves from window to window.  One that could
+   settle within the cap needs about 25 halvings, so its envelope halves
+   in a window (W = cap / 8) with room to spare.  Chaos is the case
+   (integration otherwise runs to the cap: 0.2 s of Fig. 4A's 1.1 s of
+   CPU for one point); a chaotic transient, or a plateau, that lasts over
+   two windows before the motion settles is taken for chaos (the cap,
+   --max-periods, sets how long one may last).  Not for a cap under 400,
+   whose W is too short to tell a rate. */
 static int
 hopeless (progress *g, unsigned long k, unsigned long limit, double d, double tol)
 {
-  if (k == 1 || d < g->ref / 2)
-    g->ref = d, g->k_ref = k;
-  g->best = k == 1 ? d : fmin (g->best, d);
   unsigned long w = limit / 8;
-  return limit >= 400 && k - g->k_ref >= w && g->best > tol
-         && (double) (limit - k) < (double) w * log2 (g->best / tol);
+  if (limit < 400)
+    return 0;
+  g->cur = fmax (g->cur, d);
+  if (k % w != 0)
+    return 0;
+  g->stalls = k > w && !(g->cur <= g->prev / 2) ? g->stalls + 1 : 0;
+  int stop = g->stalls >= 2 && g->cur > tol
+             && (double) (limit - k) < (double) w * log2 (g->cur / tol);
+  g->prev = g->cur, g->cur = 0;
+  return stop;
 }
 
 /* Plain integration: period after period until the boundary states agree,

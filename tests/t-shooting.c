@@ -47,11 +47,11 @@ expected (const oscillator *o, double T, gsl_complex mu[2])
   mu[1] = gsl_complex_exp (gsl_complex_mul_real (l2, T));
 }
 
-/* The steady state of O from rest at FREQ: METHOD, at most MAX_PERIODS,
-   the period map's tolerance TOL, the integrator's RTOL. */
+/* The steady state of O from Y0 (NULL: rest) at FREQ: METHOD, at most
+   MAX_PERIODS, the period map's tolerance TOL, the integrator's RTOL. */
 static int
-run_with (oscillator *o, double freq, aj_steady_method method, unsigned long max_periods,
-          double tol, double rtol, aj_steady *out)
+run_from (oscillator *o, double freq, aj_steady_method method, unsigned long max_periods,
+          double tol, double rtol, const double *y0, aj_steady *out)
 {
   gsl_odeiv2_system sys = { rhs, jac, 2, o };
   aj_sim_options so;
@@ -62,12 +62,19 @@ run_with (oscillator *o, double freq, aj_steady_method method, unsigned long max
   aj_steady_options opt = { .freq = freq, .phase = 0, .reference = 0, .tol = tol,
                             .max_periods = max_periods, .samples = 256, .nharm = 4,
                             .method = method, .floquet = 1, .spin_limit = INFINITY };
-  double y0[2] = { 0, 0 };
-  aj_sim_reset (s, 0, y0);
+  double rest[2] = { 0, 0 };
+  aj_sim_reset (s, 0, y0 ? y0 : rest);
   int status = aj_steady_state (s, w, &opt, out);
   aj_sim_free (s);
   aj_steady_ws_free (w);
   return status;
+}
+
+static int
+run_with (oscillator *o, double freq, aj_steady_method method, unsigned long max_periods,
+          double tol, double rtol, aj_steady *out)
+{
+  return run_from (o, freq, method, max_periods, tol, rtol, NULL, out);
 }
 
 static int
@@ -105,7 +112,7 @@ periods_needed (const oscillator *o, double rho, double tol)
 int
 main (void)
 {
-  plan (18);
+  plan (19);
   aj_steady out;
   gsl_complex mu[2];
 
@@ -152,14 +159,35 @@ main (void)
       "slow mode rho 0.95, cap 400: settles after %lu periods (closed form %.1f; %d: %s)",
       out.periods, need, status, aj_strerror (status));
   /* rho = 0.9998 halves it every 3466 periods, over the cap's eighth (2500
-     of 20000), and needs far more than the cap: it stops once the fast
-     mode has died (about 10 periods) and 2500 more have not halved it. */
+     of 20000), and needs far more than the cap: it stops at the end of the
+     second window in a row whose largest residual is over half the one
+     before's (the first window holds the fast mode's decay): period 10000. */
   sm = slow_mode (0.9998);
   need = periods_needed (&sm, 0.9998, 1e-9);
   status = run_with (&sm, 1, AJ_STEADY_INTEGRATE, 20000, 1e-9, 1e-10, &out);
-  ok (status == AJ_ENOCONVERGE && out.periods > 2500 && out.periods <= 2530 && need > 20000,
+  ok (status == AJ_ENOCONVERGE && out.periods == 10000 && need > 20000,
       "rho 0.9998, cap 20000: AJ_ENOCONVERGE after %lu periods (%d), where %.0f are needed",
       out.periods, status, need);
+  /* A start off the orbit in theta alone moves little in its first period,
+     and a slowly turning complex pair makes the residual rise and fall: the
+     rule, by the windows' largest residuals, stops neither.  Underdamped,
+     the transient turning once in 200 periods and halving every 10, from
+     0.01 rad off the orbit (a review's case, which the rule by single
+     residuals stopped after 51 periods): a cap of 400 settles after as
+     many periods as a cap of 399, under the rule's reach. */
+  {
+    double wd = 2 * M_PI / 200, c = 2 * log (2) / 10;
+    oscillator ud = { sqrt (wd * wd + c * c / 4), c, 1, 2 * M_PI };
+    double k = ud.w0 * ud.w0 - ud.w * ud.w, cw = c * ud.w, den = k * k + cw * cw;
+    ud.F = sqrt (den);          /* the orbit's amplitude |X| = 1 */
+    double y0[2] = { -ud.F * cw / den + 0.01, ud.w * ud.F * k / den };   /* X's state, theta + 0.01 */
+    aj_steady a, b;
+    int sa = run_from (&ud, 1, AJ_STEADY_INTEGRATE, 400, 1e-8, 1e-12, y0, &a);
+    int sb = run_from (&ud, 1, AJ_STEADY_INTEGRATE, 399, 1e-8, 1e-12, y0, &b);
+    ok (sa == AJ_OK && sb == AJ_OK && a.periods == b.periods && a.p2p == b.p2p,
+        "turning transient from a theta offset: cap 400 as cap 399 (%lu, %lu periods; %d, %d)",
+        a.periods, b.periods, sa, sb);
+  }
   /* ... and with a cap of 399, under the rule's 400, it runs to the cap. */
   status = run_with (&sm, 1, AJ_STEADY_INTEGRATE, 399, 1e-9, 1e-10, &out);
   ok (status == AJ_ENOCONVERGE && out.periods == 399, "cap 399: the cap (%lu periods)", out.periods);
