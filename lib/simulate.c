@@ -144,8 +144,9 @@ counted_jac (double t, const double x[], double *dfdy, double dfdt[], void *data
       double y[AJ_DIM] = { x[0] + s->offset, x[1] };
       s->stats.jac_evals++;
       s->jac_kept = 0;
-      int status = s->is_model ? aj__model_jacobian_memo (&s->memo, &s->p, t, y, s->jac, s->jac_dt)
-                               : s->user.jacobian (t, y, s->jac, s->jac_dt, s->user.params);
+      int status = s->is_model
+                   ? aj__model_jacobian_memo (&s->memo, &s->p, t, y, s->jac, s->jac_dt)
+                   : s->user.jacobian (t, y, s->jac, s->jac_dt, s->user.params);
       if (status != GSL_SUCCESS)
         return status;
       s->jac_kept = 1, s->jac_t = t, s->jac_x[0] = x[0], s->jac_x[1] = x[1];

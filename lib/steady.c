@@ -343,7 +343,7 @@ static integration
 integrate (aj_sim *s, const steady_setup *ss, period_measure *m, unsigned long limit,
            aj_steady *out)
 {
-  integration it = { AJ_OK, 0, 0, 0, NAN, 0 };
+  integration it = { .status = AJ_OK, .rate = NAN };
   contraction c = { 0, NAN, NAN, NAN, NAN };
   subharmonics sub = { .settled = { 0 } };
   double t_start = aj_sim_time (s), prev[AJ_DIM], y[AJ_DIM], turns = 0;
@@ -492,7 +492,7 @@ shoot (aj_sim *s, const steady_setup *ss, aj_steady *out, int *found)
    p2p was off by up to 1.1 times it.  With the linear decay rate known,
    the contraction per period is known in advance. */
 static steady_setup
-setup (aj_sim *s, const aj_steady_options *o)
+setup (const aj_sim *s, const aj_steady_options *o)
 {
   const aj_params *p = aj__sim_params (s);
   steady_setup ss = { 1 / o->freq, AJ_TWO_PI * o->freq, fmax (AJ_TWO_PI * o->freq, o->fastest),
@@ -504,13 +504,21 @@ setup (aj_sim *s, const aj_steady_options *o)
   return ss;
 }
 
-double
-aj__steady_settle (const aj_sim *s, const aj_steady_options *o)
+/* The run-out's time under SS (aj__steady_settle). */
+static double
+settle_time (const steady_setup *ss, const aj_steady_options *o)
 {
   if (!(o->decay > 0) || o->method == AJ_STEADY_SHOOTING || o->method == AJ_STEADY_HB)
     return 0;
-  double settle = log (1 / fmax (o->tol, aj__sim_rtol (s) / 2)) / o->decay;
-  return settle < 1 / o->freq ? settle : 0;
+  double settle = log (1 / ss->rel) / o->decay;
+  return settle < ss->period ? settle : 0;
+}
+
+double
+aj__steady_settle (const aj_sim *s, const aj_steady_options *o)
+{
+  steady_setup ss = setup (s, o);
+  return settle_time (&ss, o);
 }
 
 /* Let a transient die for SETTLE. */
@@ -633,7 +641,7 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
   /* With the linear decay rate known, let a transient that dies well
      within a period die first (its phase does not matter: harmonics are
      quoted relative to the drive whatever the start). */
-  double settle = aj__steady_settle (s, o);
+  double settle = settle_time (&ss, o);
   if (settle > 0 && (status = run_out (s, settle, out)))
     return status;
 
@@ -641,7 +649,7 @@ steady_state (aj_sim *s, aj_steady_ws *w, const aj_steady_options *o, aj_steady 
     {
       /* Two periods show the contraction; shoot when many more would be
          needed to reach the tolerance. */
-      integration trial = { AJ_OK, 0, 0, 0, NAN, 0 };
+      integration trial = { .status = AJ_OK, .rate = NAN };
       if ((o->decay == 0 || prior < 0.2) && (trial = integrate (s, &ss, &m, 2, out)).status)
         return trial.status;
       converged = trial.converged;

@@ -120,8 +120,9 @@ main (void)
   subharmonic (0.070548, 9.54095, 1e-5, 3);
 
   /* Chaos (the period-boundary states over 20000 periods repeat at no lag
-     up to 40) is no subharmonic: AJ_ENOCONVERGE, before the cap once the
-     residual has not halved for an eighth of it. */
+     up to 40) is no subharmonic: AJ_ENOCONVERGE, before the cap once two
+     windows of an eighth of it in a row have not halved the largest
+     residual of the window before. */
   aj_params p;
   aj_steady st;
   double t, y[AJ_DIM];
