@@ -99,9 +99,9 @@ remember_orbit (aj_point *pt, double freq, const aj_steady *st)
   return AJ_OK;
 }
 
-int
-aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what,
-               aj_point_result *out)
+static int
+eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what,
+      aj_point_result *out)
 {
   if (!pt->ready)
     AJ_FAIL (GSL_EINVAL);
@@ -172,6 +172,18 @@ aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what
   if (follow && (status = remember_orbit (pt, freq, &out->steady)))
     return status;
   return AJ_OK;
+}
+
+int
+aj_point_eval (aj_point *pt, double freq, const double y0[AJ_DIM], unsigned what,
+               aj_point_result *out)
+{
+  int status = eval (pt, freq, y0, what, out);
+  /* The motion the linear orbit reaches was this search's hint alone: a
+     later run of aj_point_sim (from rest, say) starts from nothing seen. */
+  if (pt->ready)
+    aj__sim_expect_motion (pt->sim, 0);
+  return status;
 }
 
 int

@@ -124,6 +124,7 @@ void aj__control_angle_reset (gsl_odeiv2_control *c, double motion);
    takes its floor on the state's size from it before a run has reached
    it (at a run's start the motion seen is nothing, and a start at a zero
    crossing of the drive held the clip's ringing there to the absolute
-   tolerance).  Reset to 0 by aj_sim_set_params. */
+   tolerance).  Reset to 0 by aj_sim_set_params and at the end of the
+   aj_point_eval that set it. */
 void aj__sim_expect_motion (aj_sim *s, double motion);
 #endif

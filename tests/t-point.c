@@ -5,7 +5,8 @@
    every number the same to the bit.  An unstable orbit is AJ_EUNSTABLE
    with its multipliers; a start given is used; calls out of order fail.
    AJ_POINT_FOLLOW starts on the orbit the last one found, forgets it after
-   a failure or a new model, and past a branch point follows the motion. */
+   a failure or a new model, and past a branch point follows the motion.
+   The linear orbit's hint to the integrator ends with its search. */
 #include <config.h>
 #include <math.h>
 #include <string.h>
@@ -60,7 +61,7 @@ same_steady (const aj_steady *a, const aj_steady *b, size_t nharm)
 int
 main (void)
 {
-  plan (23);
+  plan (24);
   gsl_set_error_handler_off ();
   aj_sim_options so;
   aj_sim_options_default (&so);
@@ -235,6 +236,33 @@ main (void)
       "down past the branch point: an asymmetric orbit, bias %.3g deg, p2p %.5g deg, |mu| %.3g",
       rf.steady.bias * deg, rf.steady.p2p * deg, rf.steady.floquet_max);
   aj_point_free (pd);
+
+  /* The linear orbit's motion guides the search's integrator (its error
+     floor at the zero crossings) and nothing after it: a run from rest
+     of aj_point_sim after a search is a fresh simulation's, to the bit
+     (a slow stiff Fig. 4A point, where the floor changes the steps). */
+  q = p;
+  q.mu_m = 0.1, q.freq = 0.01;
+  aj_params_set_eta_eff (&q, 1000);
+  aj_steady_options om = o;
+  om.method = AJ_STEADY_INTEGRATE;
+  aj_point *ph = aj_point_alloc (&q, &so, &om);
+  aj_sim *fresh = aj_sim_alloc (&q, &so);
+  double rest0[AJ_DIM] = { q.theta_rest, 0 }, ya[AJ_DIM], yb[AJ_DIM];
+  aj_sim_stats ca, cb;
+  int sh = !ph || !fresh || aj_point_set_params (ph, &q) || aj_point_eval (ph, q.freq, NULL, AJ_POINT_STEADY, &r);
+  sh = sh || aj_sim_reset (aj_point_sim (ph), 0, rest0) || aj_sim_run (aj_point_sim (ph), 30, NULL, NULL)
+    || aj_sim_reset (fresh, 0, rest0) || aj_sim_run (fresh, 30, NULL, NULL);
+  if (!sh)
+    {
+      aj_sim_state (aj_point_sim (ph), ya), aj_sim_state (fresh, yb);
+      aj_sim_stats_get (aj_point_sim (ph), &ca), aj_sim_stats_get (fresh, &cb);
+    }
+  ok (!sh && ya[0] == yb[0] && ya[1] == yb[1] && ca.rhs_evals == cb.rhs_evals,
+      "after a search from the linear orbit, a run from rest is a fresh one's (%lu evaluations)",
+      sh ? 0 : ca.rhs_evals);
+  aj_sim_free (fresh);
+  aj_point_free (ph);
   aj_point_free (pf);
   aj_point_free (pl);
   aj_point_free (pt);
