@@ -5,10 +5,10 @@
 #                           METHODS: which methods (integrate shooting auto hb);
 #                           WORKLOADS: which workloads (fig3b fig3d fig4a sweep40
 #                           branches threads memory)
-# For each workload and method it prints wall time, points per second, ODE
-# right-hand-side evaluations and periods per point, and the largest p2p
-# error against a tight-tolerance run (rtol 1e-12) of the same points, and
-# how many points are off by more than 1e-3 deg.  Near resonance with weak
+# For each workload and method it prints wall time (the best of 3 runs),
+# points per second, ODE right-hand-side evaluations and periods per point,
+# and the largest p2p error against a tight-tolerance run (rtol 1e-12) of
+# the same points, and how many points are off by more than 1e-3 deg.  Near resonance with weak
 # passive stiffness the joint has coexisting attractors (one folded past
 # full flexion), and two tolerances can settle on different ones: such
 # points (bias differing by more than 1 deg) are counted as "other", not as
@@ -38,6 +38,21 @@ wanted () { case " $WORKLOADS " in *" $1 "*) return 0;; esac; return 1; }
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/aj-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 now () { date +%s.%N; }
+# The best wall time of 3 runs of a command (its stderr dropped; the
+# output is the last run's, and every run writes the same).  One run
+# straight after a reference run, which keeps both cores busy for up to a
+# minute, came out 15-30 % slower on a VM than the same command alone:
+# the best of 3 measures the command, not what ran before it.
+best_of_3 () {
+  best=
+  for i in 1 2 3; do
+    t0=$(now)
+    "$@" 2> /dev/null
+    t1=$(now)
+    best=$(echo "$t1 - $t0" | bc | awk -v b="$best" '{ print (b == "" || $1 < b) ? $1 : b }')
+  done
+  echo "$best"
+}
 
 echo "# asymjoint benchmark: $(nproc) cores, $(uname -m), N = $N, accuracy $ACC deg, every other setting the default a user gets"
 echo "# $(${bin}aj-map --version)"
@@ -68,13 +83,11 @@ workload () {   # NAME then aj-map axes and options
     ref=$method; [ "$method" = hb ] && ref=shooting
     "${bin}aj-map" --quiet "$@" --metric p2p,bias --method "$ref" --start "$start" \
       --rtol 1e-12 --atol 1e-15 -o "$tmp/ref" 2> /dev/null
-    t0=$(now)
-    "${bin}aj-map" --quiet "$@" --metric p2p,evals,periods,bias --method "$method" --start "$start" \
-      --accuracy "$ACC" -o "$tmp/run" 2> /dev/null
-    t1=$(now)
+    t=$(best_of_3 "${bin}aj-map" --quiet "$@" --metric p2p,evals,periods,bias --method "$method" \
+      --start "$start" --accuracy "$ACC" -o "$tmp/run")
     grep -v '^#' "$tmp/ref" | grep . > "$tmp/ref.rows"
     grep -v '^#' "$tmp/run" | grep . > "$tmp/run.rows"
-    paste "$tmp/run.rows" "$tmp/ref.rows" | awk -v name="$name" -v m="$method from $start" -v t="$(echo "$t1 - $t0" | bc)" '
+    paste "$tmp/run.rows" "$tmp/ref.rows" | awk -v name="$name" -v m="$method from $start" -v t="$t" '
       # run: x y p2p evals periods bias; ref: x y p2p bias
       { n++
         if ($3 == "nan" || $9 == "nan") failed++
@@ -97,10 +110,8 @@ for method in $METHODS; do
   ref=$method; [ "$method" = hb ] && ref=shooting
   "${bin}aj-sweep" --quiet --points 40 --method $ref --rtol 1e-12 --atol 1e-15 \
     -o "$tmp/sref" 2> /dev/null
-  t0=$(now)
-  "${bin}aj-sweep" --quiet --points 40 --method $method --accuracy "$ACC" -o "$tmp/srun" 2> /dev/null
-  t1=$(now)
-  paste "$tmp/srun" "$tmp/sref" | awk -v m="$method" -v t="$(echo "$t1 - $t0" | bc)" '
+  t=$(best_of_3 "${bin}aj-sweep" --quiet --points 40 --method $method --accuracy "$ACC" -o "$tmp/srun")
+  paste "$tmp/srun" "$tmp/sref" | awk -v m="$method" -v t="$t" '
     !/^#/ { n++; d = $2 - $22; if (d < 0) d = -d; if (d > err) err = d; if (d > 1e-3) over++; p += $18 }
     END { printf "%-8s %-20s %7.2f %9.0f %9s %10.2f %11.2g %8d %6d %6d\n", "sweep40", m, t, n / t, "-", p / n, err, over, 0, 0 }'
 done
@@ -112,14 +123,7 @@ fi
 # (relative in f).
 if wanted branches; then
   "${bin}aj-sweep" --quiet --continue --fmin 1 --fmax 40 --accuracy 1e-8 -o "$tmp/bref" 2> /dev/null
-  best=
-  for i in 1 2 3; do
-    t0=$(now)
-    "${bin}aj-sweep" --quiet --continue --fmin 1 --fmax 40 --accuracy "$ACC" -o "$tmp/brun" 2> /dev/null
-    t1=$(now)
-    t=$(echo "$t1 - $t0" | bc)
-    best=$(echo "$t $best" | awk '{ print ($2 == "" || $1 < $2) ? $1 : $2 }')
-  done
+  best=$(best_of_3 "${bin}aj-sweep" --quiet --continue --fmin 1 --fmax 40 --accuracy "$ACC" -o "$tmp/brun")
   ev () { grep -v '^#' "$1" | awk 'NF && $NF != "-" { print $NF, $1 }'; }
   ev "$tmp/brun" > "$tmp/bev"
   ev "$tmp/bref" > "$tmp/bevref"
@@ -131,13 +135,11 @@ if wanted branches; then
                  t, branches, rows, list, worst, bad ? " (the events differ)" : "" }'
 fi
 
-# Threads: the same map on one and on two threads.
+# Threads: the same map on one and on two threads (each the best of 3).
 if wanted threads; then
 for t in 1 2; do
-  t0=$(now)
-  "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" --threads $t -o "$tmp/threads.dat"
-  t1=$(now)
-  echo "$t $(echo "$t1 - $t0" | bc)"
+  echo "$t $(best_of_3 "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" \
+    --threads $t -o "$tmp/threads.dat")"
 done | awk '{ w[$1] = $2 } END { printf "# threads: fig3b on 1 thread %.2f s, on 2 threads %.2f s: speed-up %.2fx\n", w[1], w[2], w[1] / w[2] }'
 fi
 
