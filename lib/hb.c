@@ -1091,13 +1091,19 @@ extrapolate (const double m[4], double l, const double m0[4], double l0, double 
     e[q] = s * m[q] + (s * m[q] - s0 * m0[q]) / 15;
 }
 
-/* The traces and determinants A and B within SCALE times FLOQUET_TOL
-   (the trace relative to its size when above 1: an orbit near a saddle). */
+/* The traces and determinants A and B within SCALE times FLOQUET_TOL:
+   the trace relative to its size when above 1, and the determinant
+   relative to the larger multiplier's size when above 1 (at least half
+   the trace's), so that the smaller one, det / mu1, is within the
+   tolerance.  Near a saddle (|tr| 1e5 and more) the determinant is a
+   difference of products 1e10 times its size: it settles to the
+   integrator's noise there, never to an absolute tolerance, and the
+   steps would double to the cap at every such point. */
 static int
 settled (const double a[2], const double b[2], double scale)
 {
   return fabs (a[0] - b[0]) <= scale * FLOQUET_TOL * fmax (1, fabs (a[0]))
-         && fabs (a[1] - b[1]) <= scale * FLOQUET_TOL;
+         && fabs (a[1] - b[1]) <= scale * FLOQUET_TOL * fmax (1, fabs (a[0]) / 2);
 }
 
 int

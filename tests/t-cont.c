@@ -3,6 +3,9 @@
    - Every stable point against shooting (time integration at rtol 1e-12,
      its own monodromy) started from the point's orbit: p2p and bias, and
      the Floquet multipliers.
+   - The saddle orbits after the fold (|mu| 1e4 to 1e6): the larger
+     multiplier against shooting's, the smaller against Liouville's
+     determinant along the orbit over the larger.
    - The located events against shooting's multipliers near them: at a
      fold or a branch point a multiplier reaches +1 as sqrt of the distance
      in f (the normal forms of the saddle-node and the pitchfork), so its
@@ -174,6 +177,44 @@ shoot (double f, const double y0[2], aj_steady *out)
   return status == AJ_EUNSTABLE ? AJ_OK : status;
 }
 
+/* The monodromy's determinant of the orbit through Y0 at time T0 (f F) by
+   Liouville's formula, exp of the Jacobian's trace (d omega' / d omega)
+   over a period: the trapezoid rule on 8192 samples of the orbit
+   integrated at rtol 1e-12 (the trace is continuous, kinked where an
+   activation clips: error of order (1/8192)^2, 1e-8).  Independent of
+   any monodromy, whose determinant near a saddle is a difference of
+   products far larger than itself. */
+static double
+liouville_det (double f, double t0, const double y0[2])
+{
+  enum { N = 8192 };
+  aj_params q = p;
+  q.freq = f;
+  aj_sim *s = aj_sim_alloc (&q, &sim);
+  double *t = malloc ((N + 1) * sizeof *t), *y = malloc ((N + 1) * 2 * sizeof *y);
+  double sum = NAN;
+  if (s && t && y && aj_sim_reset (s, t0, y0) == AJ_OK)
+    {
+      for (int i = 0; i <= N; i++)
+        t[i] = t0 + (double) i / (N * f);
+      if (aj_sim_sample (s, t[N], t, N + 1, y) == AJ_OK)
+        {
+          sum = 0;
+          for (int i = 0; i <= N; i++)
+            {
+              double dfdy[4], dfdt[2];
+              aj_model_jacobian (t[i], &y[2 * i], dfdy, dfdt, &q);
+              sum += (i == 0 || i == N ? 0.5 : 1) * dfdy[3];
+            }
+          sum /= N * f;
+        }
+    }
+  free (t);
+  free (y);
+  aj_sim_free (s);
+  return exp (sum);
+}
+
 /* The real multiplier nearest TARGET (+1 or -1). */
 static double
 nearest (const aj_steady *st, double target)
@@ -279,7 +320,7 @@ event_of (const aj_cont *c, aj_event ev, unsigned *count)
 int
 main (void)
 {
-  plan (40);
+  plan (41);
   aj_params_default (&p);
   aj_sim_options_default (&sim);
   sim.rtol = 1e-12, sim.atol = 1e-15;
@@ -329,6 +370,51 @@ main (void)
      far below; the target is 1e-4 deg.  The multipliers: HB's Floquet
      tolerance is 1e-7 on the trace and determinant (the target 1e-6). */
   check_shooting (c, 1, 0, aj_cont_count (c), 2, 30, "stable points", "");
+
+  /* Near a saddle (the unstable branch after the fold, |mu| 1e4 to 1e6)
+     the monodromy's determinant is a difference of products 1e8 to 1e12
+     times its size, so HB's tolerance on it is relative to the larger
+     multiplier.  The larger one against shooting's, relative to its size,
+     within 1.5e-6: the trace's stopping test, 15 x 1e-7 relative between
+     the last two passes (the extrapolation gives 1e-8 or better at all
+     but one of these points).  The smaller one against det / mu1 with det
+     from Liouville's formula along HB's orbit, within 1e-6 (shooting's
+     own smaller multiplier is as ill-conditioned as the determinant). */
+  size_t nsaddle = 0, lost = 0;
+  double big_gap = 0, small_gap = 0, mu_top = 0;
+  for (size_t i = 0; i < aj_cont_count (c); i++)
+    {
+      const aj_cont_point *q = aj_cont_get (c, i);
+      aj_steady st;
+      double mu = q->steady.floquet_max;
+      if (q->stable || q->event != AJ_EVENT_NONE || !(mu > 1e4 && mu < 1e6)
+          || aj_cont_branch_get (c, q->branch - 1)->period != 1)
+        continue;
+      int ss = shoot (q->value, q->steady.y0, &st);
+      if (ss == AJ_ELEAVES)
+        {
+          lost++;               /* shooting's Newton, not HB, left the range */
+          continue;
+        }
+      if (ss)
+        {
+          big_gap = INFINITY;
+          continue;
+        }
+      const gsl_complex *a = q->steady.floquet;
+      int ia = gsl_complex_abs (a[0]) < gsl_complex_abs (a[1]);
+      double top = st.floquet_max, det = liouville_det (q->value, q->steady.t0, q->steady.y0);
+      big_gap = fmax (big_gap, fabs (gsl_complex_abs (a[ia]) - top) / top);
+      small_gap = fmax (small_gap, gsl_complex_abs (gsl_complex_sub_real (a[!ia], det / GSL_REAL (a[ia]))));
+      mu_top = fmax (mu_top, top);
+      nsaddle++;
+    }
+  diag ("saddles: %zu compared (|mu| up to %.3g; %zu where shooting's iterates left the joint's "
+        "range): larger multiplier within %.3g relative, smaller %.3g",
+        nsaddle, mu_top, lost, big_gap, small_gap);
+  ok (nsaddle >= 20 && big_gap <= 1.5e-6 && small_gap <= 1e-6,
+      "saddle orbits (|mu| 1e4 to 1e6): multipliers as shooting's and Liouville's (%zu compared)",
+      nsaddle);
 
   /* The fold: shooting on the lower branch 2.5e-4 and 1e-3 below it.
      With (1 - mu)^2 = A d + B d^2 (d the distance in f) the two-point
