@@ -247,18 +247,22 @@ const gsl_odeiv2_step_type *const aj__step_rodas4 = &rodas4_type;
    the drive, its kink in the clipped activation rings the fast mode, and
    a tolerance relative to the instantaneous deviation held the ringing
    to the absolute floor atol (rtol / 1000 from --accuracy): 80 % of the
-   steps of a slow stiff orbit (mu_m 0.1, eta_eff 1000, f 0.01).  Not
-   more than 0.03: the period boundaries sit at those crossings, and at
-   0.1 the boundary state's error reached the steady-state tolerance, so
-   that integration from the linear orbit on Fig. 3D's f = 0.1 row took
-   thousands of periods to settle.  At 0.03 Fig. 4A's map takes 5 % fewer
-   evaluations and Fig. 3D's integration 2 % fewer, with the same largest
-   p2p error against rtol 1e-12 on both.  The motion expected from the
-   linear orbit (a search's start, which sits at a zero crossing) takes
-   5 % more off Fig. 4A's (2,204 to 2,098 evaluations a point; from the
-   orbit, integration 3,063 to 2,957 and shooting 5,500 to 5,352), the
-   same largest errors again, Fig. 3D's unchanged. */
-#define MOTION_FLOOR 0.03
+   steps of a slow stiff orbit (mu_m 0.1, eta_eff 1000, f 0.01).  At
+   0.03 Fig. 4A's map took 5 % fewer evaluations and Fig. 3D's
+   integration 2 % fewer, with the same largest p2p error against rtol
+   1e-12 on both.  The motion expected from the linear orbit (a search's
+   start, which sits at a zero crossing) took 5 % more off Fig. 4A's
+   (2,204 to 2,098 evaluations a point), the same largest errors again.
+   0.1 was too much while the periods began a transient's run-out after
+   a crossing: the boundary state's error reached the steady-state
+   tolerance, and integration from the linear orbit on Fig. 3D's f = 0.1
+   row took thousands of periods to settle.  Since the periods start on
+   the drive's boundaries (aj_point's run-out before t = 0) it is not:
+   Fig. 4A auto 1,994 to 1,888 evaluations a point, its largest p2p error
+   3.3e-4 deg either way (2.2e-4 to 2.4e-4 over f < 1, where this stepper
+   runs), Fig. 3D's integration from the orbit 2,152 to 2,131 with the
+   same error and periods. */
+#define MOTION_FLOOR 0.1
 typedef struct
 {
   double atol, rtol, rate;
