@@ -1788,7 +1788,8 @@ follow_seeds (aj_cont *c, state *s, unsigned *branch)
       s->n = samples (c, s->h);
       memcpy (s->z, sd->x, (2 * s->h + 1) * sizeof *s->z);
       s->z[2 * s->h + 1] = u;
-      if (natural (c, s) != AJ_OK || measure (c, s) != AJ_OK || leaves (c, s) || on_branch (c, s))
+      /* (on a branch found: no multipliers to compute) */
+      if (natural (c, s) != AJ_OK || on_branch (c, s) || measure (c, s) != AJ_OK || leaves (c, s))
         continue;
       status = follow_start (c, s, 0, AJ_BRANCH_FROM_SEED, branch);
     }
