@@ -119,12 +119,11 @@ void aj__control_angle_rate (gsl_odeiv2_control *c, double rate);
 /* Forget the motion seen (its floor on the state's size): a new run,
    expected to reach |theta - theta_rest| = MOTION (0: nothing known). */
 void aj__control_angle_reset (gsl_odeiv2_control *c, double motion);
-/* The motion S's runs until its next aj_sim_set_params are expected to
-   reach, |theta - theta_rest| at the most, rad: Rodas4's error control
-   takes its floor on the state's size from it before a run has reached
-   it (at a run's start the motion seen is nothing, and a start at a zero
-   crossing of the drive held the clip's ringing there to the absolute
-   tolerance).  Reset to 0 by aj_sim_set_params and at the end of the
-   aj_point_eval that set it. */
+/* The motion S's runs are expected to reach, |theta - theta_rest| at the
+   most, rad: Rodas4's error control takes its floor on the state's size
+   from it before a run has reached it (at a run's start the motion seen
+   is nothing, and a start at a zero crossing of the drive held the clip's
+   ringing there to the absolute tolerance).  Reset to 0 by
+   aj_sim_set_params and at the end of the aj_point_eval that set it. */
 void aj__sim_expect_motion (aj_sim *s, double motion);
 #endif
