@@ -39,15 +39,17 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/aj-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 now () { date +%s.%N; }
 # The best wall time of 3 runs of a command (its stderr dropped; the
-# output is the last run's, and every run writes the same).  One run
+# output is the last run's, and every run writes the same); a failed run
+# fails the caller's assignment, and so the benchmark (set -e does not
+# reach inside a command substitution under bash, make's shell).  One run
 # straight after a reference run, which keeps both cores busy for up to a
 # minute, came out 15-30 % slower on a VM than the same command alone:
 # the best of 3 measures the command, not what ran before it.
 best_of_3 () {
   best=
-  for i in 1 2 3; do
+  for _ in 1 2 3; do
     t0=$(now)
-    "$@" 2> /dev/null
+    "$@" 2> /dev/null || exit 1
     t1=$(now)
     best=$(echo "$t1 - $t0" | bc | awk -v b="$best" '{ print (b == "" || $1 < b) ? $1 : b }')
   done
@@ -138,8 +140,9 @@ fi
 # Threads: the same map on one and on two threads (each the best of 3).
 if wanted threads; then
 for t in 1 2; do
-  echo "$t $(best_of_3 "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" \
-    --threads $t -o "$tmp/threads.dat")"
+  w=$(best_of_3 "${bin}aj-map" --quiet --x eta_a:1:1e4:$N --y eta_p:1e-2:1e3:$N --accuracy "$ACC" \
+    --threads $t -o "$tmp/threads.dat")
+  echo "$t $w"
 done | awk '{ w[$1] = $2 } END { printf "# threads: fig3b on 1 thread %.2f s, on 2 threads %.2f s: speed-up %.2fx\n", w[1], w[2], w[1] / w[2] }'
 fi
 
