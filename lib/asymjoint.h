@@ -763,8 +763,13 @@ int aj_hb_state (const aj_hb *hb, double t, double y[AJ_DIM]);
 int aj_hb_harmonics (const aj_hb *hb, size_t nharm, aj_harmonic h[]);
 /* The monodromy matrix (row-major, over one period) of the orbit found:
    the variational equation along the series by a fourth-order Magnus
-   method, steps doubled until its trace and determinant settle to 1e-10;
-   *EVALS (may be NULL) the torque evaluations it took. */
+   method, steps doubled until its trace (relative to its size above 1)
+   and determinant (relative to half the trace's size above 2: the smaller
+   multiplier, det / mu1, to the same) settle to 1e-7, Richardson-
+   extrapolated; above a trace of 2 the determinant is the exponential of
+   the steps' traces (Liouville's formula, free of the cancellation of
+   M's entries near a saddle); *EVALS (may be NULL) the torque
+   evaluations it took. */
 int aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals);
 /* Solve, then measure as aj_steady_state does: extrema by Newton on the
    series, harmonics 0..so->nharm relative to sin (n (w t + so->phase)),

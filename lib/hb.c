@@ -1017,10 +1017,13 @@ ensure_grid (aj_hb *hb, size_t g)
    fourth-order Magnus method on equally spaced points (Simpson's rule
    and the commutator of the step's ends), on the grid of 2 K points or
    a finer one kept; *LOGSCALE the log of the factor kept out of M (M
-   stays of order 1).  The points are nested: K steps use every other
-   point of 2 K's, so refining costs only the new midpoints. */
+   stays of order 1), *LOGDET the log of its determinant (of the method's
+   M, unscaled), the sum of the steps' traces: det exp (W) = exp (tr W),
+   with none of the cancellation of M's entries near a saddle.  The
+   points are nested: K steps use every other point of 2 K's, so
+   refining costs only the new midpoints. */
 static int
-monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
+monodromy (aj_hb *hb, size_t k, double m[4], double *logscale, double *logdet)
 {
   int status = ensure_grid (hb, 2 * k);
   if (status)
@@ -1029,7 +1032,7 @@ monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
   const double *a2 = hb->grid_a2, *a3 = hb->grid_a3;
   double h = (double) hb->q / (hb->p.freq * (double) k), cm = h * h / 12;   /* q T / k */
   m[0] = 1, m[1] = 0, m[2] = 0, m[3] = 1;
-  *logscale = 0;
+  *logscale = 0, *logdet = 0;
   for (size_t i = 0; i < k; i++)
     {
       size_t j0 = 2 * i * stride, jm = j0 + stride, j1 = (jm + stride) % g;
@@ -1049,6 +1052,7 @@ monodromy (aj_hb *hb, size_t k, double m[4], double *logscale)
       double cw = h * rate <= 1 ? cm : 0, om[4], e[4];
       om[0] = cw * c0, om[1] = h + cw * c1;
       om[2] = h * s2 + cw * c2, om[3] = h * s3 - cw * c0;
+      *logdet += om[0] + om[3];
       expm2 (om, e);
       double n0 = e[0] * m[0] + e[1] * m[2], n1 = e[0] * m[1] + e[1] * m[3];
       double n2 = e[2] * m[0] + e[3] * m[2], n3 = e[2] * m[1] + e[3] * m[3];
@@ -1071,13 +1075,30 @@ first_steps (const aj_hb *hb)
   return hb->n < 32 ? 16 : hb->n / 2;
 }
 
-/* The trace and determinant of the monodromy M scaled by exp (L). */
+/* The trace and determinant of the monodromy M scaled by exp (L); the
+   determinant DET instead where the trace is above 2 (the orbit is
+   unstable, and M's entries may be far larger than their determinant:
+   DET then comes from the steps' traces, monodromy's *LOGDET). */
 static void
-trace_det (const double m[4], double l, double td[2])
+trace_det (const double m[4], double l, double det, double td[2])
 {
   double s = exp (l);
   td[0] = s * (m[0] + m[3]);
-  td[1] = s * s * (m[0] * m[3] - m[1] * m[2]);
+  td[1] = fabs (td[0]) > 2 ? det : s * s * (m[0] * m[3] - m[1] * m[2]);
+}
+
+/* M (unscaled) given the determinant DET where its trace is above 2, by
+   the off-diagonal entry of the smaller size (M's own determinant, a
+   difference of products near a saddle, is then rounding noise). */
+static void
+set_det (double m[4], double det)
+{
+  if (!(fabs (m[0] + m[3]) > 2))
+    return;
+  if (fabs (m[1]) >= fabs (m[2]) && m[1] != 0)
+    m[2] = (m[0] * m[3] - det) / m[1];
+  else if (m[2] != 0)
+    m[1] = (m[0] * m[3] - det) / m[2];
 }
 
 /* M at K steps and M0 at K / 2 (scaled by exp (L), exp (L0)),
@@ -1095,10 +1116,11 @@ extrapolate (const double m[4], double l, const double m0[4], double l0, double 
    the trace relative to its size when above 1, and the determinant
    relative to the larger multiplier's size when above 1 (at least half
    the trace's), so that the smaller one, det / mu1, is within the
-   tolerance.  Near a saddle (|tr| 1e5 and more) the determinant is a
-   difference of products 1e10 times its size: it settles to the
-   integrator's noise there, never to an absolute tolerance, and the
-   steps would double to the cap at every such point. */
+   tolerance.  (Near a saddle, |tr| 1e5 and more, M's determinant is a
+   difference of products 1e10 times its size, rounding noise that never
+   settles to an absolute tolerance: the steps doubled to the cap at
+   every such point.  Above |tr| 2 the determinant now comes from the
+   steps' traces, trace_det.) */
 static int
 settled (const double a[2], const double b[2], double scale)
 {
@@ -1118,28 +1140,34 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
      third pass on, the extrapolations of the last two pairs may settle
      first: each is off by about a 63rd of their difference (sixth order),
      provided the passes show the fourth order's sixteenfold fall (at
-     least eightfold: the error's leading term has taken over). */
+     least eightfold: the error's leading term has taken over), the
+     differences scaled as settled () scales them. */
   size_t k = first_steps (hb);
   double m0[4], m1[4], m2[4], l0 = 0, l1, l2, td0[2], td1[2], td2[2], e1[4] = { 0 };
-  int status = monodromy (hb, k, m1, &l1), passes = 1;
+  double det0 = 0, det1, det2, ld, edet1 = 0;   /* determinants by the steps' traces */
+  int status = monodromy (hb, k, m1, &l1, &ld), passes = 1;
+  det1 = exp (ld);
   if (status == AJ_OK)
-    trace_det (m1, l1, td1);
+    trace_det (m1, l1, det1, td1);
   for (; status == AJ_OK;)
     {
-      if ((status = monodromy (hb, 2 * k, m2, &l2)))
+      if ((status = monodromy (hb, 2 * k, m2, &l2, &ld)))
         break;
-      trace_det (m2, l2, td2);
+      det2 = exp (ld);
+      trace_det (m2, l2, det2, td2);
       k *= 2;
       passes++;
-      double e2[4], te1[2], te2[2];
+      double e2[4], te1[2], te2[2], edet2 = det2 + (det2 - det1) / 15;
       extrapolate (m2, l2, m1, l1, e2);
       int early = 0;
       if (passes >= 3)
         {
-          trace_det (e1, 0, te1);
-          trace_det (e2, 0, te2);
-          double d1 = fmax (fabs (td1[0] - td0[0]) / fmax (1, fabs (td1[0])), fabs (td1[1] - td0[1]));
-          double d2 = fmax (fabs (td2[0] - td1[0]) / fmax (1, fabs (td2[0])), fabs (td2[1] - td1[1]));
+          trace_det (e1, 0, edet1, te1);
+          trace_det (e2, 0, edet2, te2);
+          double d1 = fmax (fabs (td1[0] - td0[0]) / fmax (1, fabs (td1[0])),
+                            fabs (td1[1] - td0[1]) / fmax (1, fabs (td1[0]) / 2));
+          double d2 = fmax (fabs (td2[0] - td1[0]) / fmax (1, fabs (td2[0])),
+                            fabs (td2[1] - td1[1]) / fmax (1, fabs (td2[0]) / 2));
           early = d2 <= d1 / 8 && settled (te2, te1, 63);
         }
       memcpy (m0, m1, sizeof m0);
@@ -1148,13 +1176,16 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
       memcpy (td0, td1, sizeof td0);
       memcpy (td1, td2, sizeof td1);
       l0 = l1, l1 = l2;
+      det0 = det1, det1 = det2, edet1 = edet2;
       if (early || settled (td1, td0, 15) || k >= FLOQUET_MAX_STEPS || 2 * k > hb->nmax)
         break;
     }
   if (status)
     return status;
-  /* With the last two (K and 2K steps) Richardson-extrapolated. */
+  /* With the last two (K and 2K steps) Richardson-extrapolated, the
+     determinant alike. */
   extrapolate (m1, l1, m0, l0, mono);
+  set_det (mono, det1 + (det1 - det0) / 15);
   if (evals)
     *evals = hb->evals - before;
   return AJ_OK;
@@ -1215,11 +1246,12 @@ aj__hb_measure (aj_hb *hb, const aj_steady_options *so, int coarse, aj_steady *o
     {
       /* one pass at the series' own resolution */
       unsigned long before = hb->evals;
-      double ls;
-      if ((status = monodromy (hb, first_steps (hb), mono, &ls)))
+      double ls, ld;
+      if ((status = monodromy (hb, first_steps (hb), mono, &ls, &ld)))
         return status;
       for (int q = 0; q < 4; q++)
         mono[q] *= exp (ls);
+      set_det (mono, exp (ld));
       if (evals)
         *evals = hb->evals - before;
     }

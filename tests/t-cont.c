@@ -375,11 +375,15 @@ main (void)
      the monodromy's determinant is a difference of products 1e8 to 1e12
      times its size, so HB's tolerance on it is relative to the larger
      multiplier.  The larger one against shooting's, relative to its size,
-     within 1.5e-6: the trace's stopping test, 15 x 1e-7 relative between
-     the last two passes (the extrapolation gives 1e-8 or better at all
-     but one of these points).  The smaller one against det / mu1 with det
-     from Liouville's formula along HB's orbit, within 1e-6 (shooting's
-     own smaller multiplier is as ill-conditioned as the determinant). */
+     within 1e-7 (HB's tolerance) plus 1e-11 |mu|: shooting leaves its
+     orbit within 1e-12, and along a saddle that start's error grows by
+     up to |mu| over the period it measures the monodromy on (the worst
+     point, 1.35e-6 off at |mu| 4.8e5, has a twin at the same f on the
+     other branch from the fold, where shooting agrees with HB to 1e-10).
+     The smaller one (|mu2| 1.7e-7 to 1.4e-5) against det / mu1 with det
+     from Liouville's formula along HB's orbit, within HB's 1e-7
+     (shooting's own smaller multiplier is as ill-conditioned as the
+     determinant). */
   size_t nsaddle = 0, lost = 0;
   double big_gap = 0, small_gap = 0, mu_top = 0;
   for (size_t i = 0; i < aj_cont_count (c); i++)
@@ -404,15 +408,15 @@ main (void)
       const gsl_complex *a = q->steady.floquet;
       int ia = gsl_complex_abs (a[0]) < gsl_complex_abs (a[1]);
       double top = st.floquet_max, det = liouville_det (q->value, q->steady.t0, q->steady.y0);
-      big_gap = fmax (big_gap, fabs (gsl_complex_abs (a[ia]) - top) / top);
+      big_gap = fmax (big_gap, fabs (gsl_complex_abs (a[ia]) - top) / (top * (1e-7 + 1e-11 * top)));
       small_gap = fmax (small_gap, gsl_complex_abs (gsl_complex_sub_real (a[!ia], det / GSL_REAL (a[ia]))));
       mu_top = fmax (mu_top, top);
       nsaddle++;
     }
   diag ("saddles: %zu compared (|mu| up to %.3g; %zu where shooting's iterates left the joint's "
-        "range): larger multiplier within %.3g relative, smaller %.3g",
+        "range): larger multiplier within %.3g of its bound, smaller %.3g",
         nsaddle, mu_top, lost, big_gap, small_gap);
-  ok (nsaddle >= 20 && big_gap <= 1.5e-6 && small_gap <= 1e-6,
+  ok (nsaddle >= 20 && big_gap <= 1 && small_gap <= 1e-7,
       "saddle orbits (|mu| 1e4 to 1e6): multipliers as shooting's and Liouville's (%zu compared)",
       nsaddle);
 
