@@ -8,16 +8,17 @@
 # For each workload and method it prints wall time (the best of 3 runs),
 # points per second, ODE right-hand-side evaluations and periods per point,
 # and the largest p2p error against a tight-tolerance run (rtol 1e-12) of
-# the same points, and how many points are off by more than 1e-3 deg.  Near resonance with weak
-# passive stiffness the joint has coexisting attractors (one folded past
-# full flexion), and two tolerances can settle on different ones: such
-# points (bias differing by more than 1 deg) are counted as "other", not as
-# errors; failed counts points with no steady state (nan) in either run.
-# Methods: plain integration from rest (the baseline), integration from the
-# linear orbit, shooting, auto (the default) and harmonic balance (hb, which
-# integrates nothing: its evals are torque evaluations, its periods 0).  ACC is the accuracy asked
-# (1e-3 deg, the targets').  Then: two threads against one, and the peak
-# memory of a 1000 x 1000 map.
+# the same points, and how many points are off by more than 1e-3 deg.
+# Near resonance with weak passive stiffness the joint has coexisting
+# attractors (one folded past full flexion), and two tolerances can
+# settle on different ones: such points (bias differing by more than
+# 1 deg) are counted as "other", not as errors; failed counts points with
+# no steady state (nan) in either run.  Methods: plain integration from
+# rest (the baseline), integration from the linear orbit, shooting, auto
+# (the default) and harmonic balance (hb, which integrates nothing: its
+# evals are torque evaluations, its periods 0).  ACC is the accuracy
+# asked (1e-3 deg, the targets').  Then: two threads against one, and the
+# peak memory of a 1000 x 1000 map.
 set -eu
 bin=${AJ_BIN:+$AJ_BIN/}
 # A user runs the installed tools.  In a build tree bin/aj-* are libtool's

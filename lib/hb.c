@@ -1075,25 +1075,32 @@ first_steps (const aj_hb *hb)
   return hb->n < 32 ? 16 : hb->n / 2;
 }
 
+/* Whether a monodromy of trace TR takes its determinant from the steps'
+   traces (monodromy's *LOGDET): above 2 the orbit is unstable, and M's
+   entries may be far larger than their determinant, whose difference of
+   products is then rounding noise. */
+static int
+det_from_traces (double tr)
+{
+  return fabs (tr) > 2;
+}
+
 /* The trace and determinant of the monodromy M scaled by exp (L); the
-   determinant DET instead where the trace is above 2 (the orbit is
-   unstable, and M's entries may be far larger than their determinant:
-   DET then comes from the steps' traces, monodromy's *LOGDET). */
+   determinant DET instead where det_from_traces. */
 static void
 trace_det (const double m[4], double l, double det, double td[2])
 {
   double s = exp (l);
   td[0] = s * (m[0] + m[3]);
-  td[1] = fabs (td[0]) > 2 ? det : s * s * (m[0] * m[3] - m[1] * m[2]);
+  td[1] = det_from_traces (td[0]) ? det : s * s * (m[0] * m[3] - m[1] * m[2]);
 }
 
-/* M (unscaled) given the determinant DET where its trace is above 2, by
-   the off-diagonal entry of the smaller size (M's own determinant, a
-   difference of products near a saddle, is then rounding noise). */
+/* M (unscaled) given the determinant DET where det_from_traces, by the
+   off-diagonal entry of the smaller size. */
 static void
 set_det (double m[4], double det)
 {
-  if (!(fabs (m[0] + m[3]) > 2))
+  if (!det_from_traces (m[0] + m[3]))
     return;
   if (fabs (m[1]) >= fabs (m[2]) && m[1] != 0)
     m[2] = (m[0] * m[3] - det) / m[1];
@@ -1112,20 +1119,24 @@ extrapolate (const double m[4], double l, const double m0[4], double l0, double 
     e[q] = s * m[q] + (s * m[q] - s0 * m0[q]) / 15;
 }
 
-/* The traces and determinants A and B within SCALE times FLOQUET_TOL:
-   the trace relative to its size when above 1, and the determinant
-   relative to the larger multiplier's size when above 1 (at least half
-   the trace's), so that the smaller one, det / mu1, is within the
-   tolerance.  (Near a saddle, |tr| 1e5 and more, M's determinant is a
-   difference of products 1e10 times its size, rounding noise that never
-   settles to an absolute tolerance: the steps doubled to the cap at
-   every such point.  Above |tr| 2 the determinant now comes from the
-   steps' traces, trace_det.) */
+/* How far the trace and determinant A are from B: the trace relative to
+   its size when above 1, the determinant relative to the larger
+   multiplier's size when above 1 (at least half the trace's), so that
+   the smaller one, det / mu1, moves by as little.  (Near a saddle, |tr|
+   1e5 and more, an absolute test on M's determinant, rounding noise
+   there, sent the steps to the cap at every such point.) */
+static double
+change (const double a[2], const double b[2])
+{
+  return fmax (fabs (a[0] - b[0]) / fmax (1, fabs (a[0])),
+               fabs (a[1] - b[1]) / fmax (1, fabs (a[0]) / 2));
+}
+
+/* A and B within SCALE times FLOQUET_TOL. */
 static int
 settled (const double a[2], const double b[2], double scale)
 {
-  return fabs (a[0] - b[0]) <= scale * FLOQUET_TOL * fmax (1, fabs (a[0]))
-         && fabs (a[1] - b[1]) <= scale * FLOQUET_TOL * fmax (1, fabs (a[0]) / 2);
+  return change (a, b) <= scale * FLOQUET_TOL;
 }
 
 int
@@ -1140,15 +1151,13 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
      third pass on, the extrapolations of the last two pairs may settle
      first: each is off by about a 63rd of their difference (sixth order),
      provided the passes show the fourth order's sixteenfold fall (at
-     least eightfold: the error's leading term has taken over), the
-     differences scaled as settled () scales them. */
+     least eightfold: the error's leading term has taken over). */
   size_t k = first_steps (hb);
   double m0[4], m1[4], m2[4], l0 = 0, l1, l2, td0[2], td1[2], td2[2], e1[4] = { 0 };
   double det0 = 0, det1, det2, ld, edet1 = 0;   /* determinants by the steps' traces */
   int status = monodromy (hb, k, m1, &l1, &ld), passes = 1;
-  det1 = exp (ld);
   if (status == AJ_OK)
-    trace_det (m1, l1, det1, td1);
+    det1 = exp (ld), trace_det (m1, l1, det1, td1);
   for (; status == AJ_OK;)
     {
       if ((status = monodromy (hb, 2 * k, m2, &l2, &ld)))
@@ -1164,11 +1173,7 @@ aj_hb_floquet (aj_hb *hb, double mono[4], unsigned long *evals)
         {
           trace_det (e1, 0, edet1, te1);
           trace_det (e2, 0, edet2, te2);
-          double d1 = fmax (fabs (td1[0] - td0[0]) / fmax (1, fabs (td1[0])),
-                            fabs (td1[1] - td0[1]) / fmax (1, fabs (td1[0]) / 2));
-          double d2 = fmax (fabs (td2[0] - td1[0]) / fmax (1, fabs (td2[0])),
-                            fabs (td2[1] - td1[1]) / fmax (1, fabs (td2[0]) / 2));
-          early = d2 <= d1 / 8 && settled (te2, te1, 63);
+          early = change (td2, td1) <= change (td1, td0) / 8 && settled (te2, te1, 63);
         }
       memcpy (m0, m1, sizeof m0);
       memcpy (m1, m2, sizeof m1);

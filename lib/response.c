@@ -309,8 +309,7 @@ aj__summary_of (aj_response *r, double freq, aj_summary *s)
 int
 aj_response_orbit_start (aj_response *r, double freq, double y0[AJ_DIM])
 {
-  double reach;
-  return aj__response_orbit (r, freq, 0, y0, &reach);
+  return aj_response_orbit_at (r, freq, 0, y0);
 }
 
 int

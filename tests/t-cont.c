@@ -408,8 +408,11 @@ main (void)
       const gsl_complex *a = q->steady.floquet;
       int ia = gsl_complex_abs (a[0]) < gsl_complex_abs (a[1]);
       double top = st.floquet_max, det = liouville_det (q->value, q->steady.t0, q->steady.y0);
-      big_gap = fmax (big_gap, fabs (gsl_complex_abs (a[ia]) - top) / (top * (1e-7 + 1e-11 * top)));
-      small_gap = fmax (small_gap, gsl_complex_abs (gsl_complex_sub_real (a[!ia], det / GSL_REAL (a[ia]))));
+      double gb = fabs (gsl_complex_abs (a[ia]) - top) / (top * (1e-7 + 1e-11 * top));
+      double gs = gsl_complex_abs (gsl_complex_sub_real (a[!ia], det / GSL_REAL (a[ia])));
+      /* (fmax drops a NaN: a failed reference counts as a miss) */
+      big_gap = fmax (big_gap, isfinite (gb) ? gb : INFINITY);
+      small_gap = fmax (small_gap, isfinite (gs) ? gs : INFINITY);
       mu_top = fmax (mu_top, top);
       nsaddle++;
     }

@@ -133,9 +133,9 @@ stiff_for_the_drive (void)
   /* A slow stiff orbit of Fig. 4A (mu_m 0.1, eta_eff 1000), unevenly
      clipped: each kink of the clip rings the fast mode where the motion
      crosses zero, the period's start among them.  From the linear orbit
-     rodas4 holds the state's size there to 3 % of the motion that orbit
-     reaches; from the same state given as a bare start, to 3 % of the
-     motion reached so far (nothing at the start).  Both agree with rk8pd
+     rodas4 holds the state's size there to 10 % of the motion that orbit
+     reaches; from the orbit's state at t = 0 given as a bare start, to
+     10 % of the motion reached so far (nothing at the start).  Both agree with rk8pd
      at rtol 1e-12 to the accuracy, and the first takes fewer evaluations. */
   aj_params_default (&p);
   p.mu_m = 0.1;
